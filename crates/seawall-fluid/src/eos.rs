@@ -46,6 +46,19 @@ pub fn tait_sound_speed(rho: f64, rho0: f64, c0: f64, gamma: f64) -> f64 {
     c0 * (rho / rho0).powf(0.5 * (gamma - 1.0))
 }
 
+/// [`tait_pressure`] and [`tait_sound_speed`] from one power: with `x = rho/rho0`,
+/// `P = B (x^gamma - 1)` and `c = c0 sqrt(x^gamma / x)`, so the pair pass evaluates one
+/// `powf` per particle instead of two.
+#[inline(always)]
+pub fn tait_pressure_and_sound_speed(rho: f64, rho0: f64, c0: f64, gamma: f64) -> (f64, f64) {
+    let x = rho / rho0;
+    let x_gamma = x.powf(gamma);
+    (
+        tait_stiffness(rho0, c0, gamma) * (x_gamma - 1.0),
+        c0 * (x_gamma / x).sqrt(),
+    )
+}
+
 /// Density at which the Tait EOS gives pressure `p` (the inverse of [`tait_pressure`]).
 pub fn tait_density(p: f64, rho0: f64, c0: f64, gamma: f64) -> f64 {
     rho0 * (1.0 + gamma * p / (rho0 * c0 * c0)).powf(1.0 / gamma)
@@ -69,6 +82,19 @@ mod tests {
             / (2.0 * e);
         let c = tait_sound_speed(1010.0, 1000.0, 20.0, 7.0);
         assert!((c * c - dpdrho).abs() / dpdrho < 1e-8);
+        // The one-power form agrees to rounding, compressed and stretched.
+        for rho in [940.0, 1000.0, 1010.0, 1300.0] {
+            let (p1, c1) = tait_pressure_and_sound_speed(rho, 1000.0, 20.0, 7.0);
+            let (p0, c0) = (
+                tait_pressure(rho, 1000.0, 20.0, 7.0),
+                tait_sound_speed(rho, 1000.0, 20.0, 7.0),
+            );
+            assert!(
+                (p1 - p0).abs() <= 1e-12 * p0.abs().max(1.0),
+                "{rho}: {p1} {p0}"
+            );
+            assert!((c1 - c0).abs() <= 1e-14 * c0, "{rho}: {c1} {c0}");
+        }
     }
 
     /// The closed form of the elastic energy evaluated as written (fine away from `rho0`).

@@ -29,14 +29,24 @@ pub fn signal_velocity(c_a: f64, c_b: f64, vr_over_r: f64, beta: f64) -> f64 {
 
 /// Artificial viscosity, seed eqs (29)-(30): `Pi_ab = -sigma_ab v_ab . r_ab / |r_ab|` with
 /// `sigma_ab = alpha v_sig / rho_bar_ab`, applied only to approaching pairs
-/// (`v_ab . r_ab < 0`); zero otherwise. `vr_over_r = v_ab . r_ab / |r_ab|`.
+/// (`v_ab . r_ab < 0`); zero otherwise. `vr_over_r = v_ab . r_ab / |r_ab|`, and the pair
+/// pass gives `1 / rho_bar_ab` (see [`inverse_distance_and_mean_density`]).
 #[inline(always)]
-pub fn artificial_viscosity(vr_over_r: f64, v_sig: f64, rho_bar: f64, alpha: f64) -> f64 {
+pub fn artificial_viscosity(vr_over_r: f64, v_sig: f64, inv_rho_bar: f64, alpha: f64) -> f64 {
     if vr_over_r < 0.0 {
-        -alpha * v_sig * vr_over_r / rho_bar
+        -alpha * v_sig * vr_over_r * inv_rho_bar
     } else {
         0.0
     }
+}
+
+/// `(1 / r, 1 / rho_bar)` from one division, `1 / (r rho_bar)`: the pair pass needs both
+/// (`v_ab . j` and `sigma_ab` of the viscosity, eqs 30-31, and XSPH), and a division
+/// costs several multiplications.
+#[inline(always)]
+pub fn inverse_distance_and_mean_density(r: f64, rho_bar: f64) -> (f64, f64) {
+    let inv = 1.0 / (r * rho_bar);
+    (inv * rho_bar, inv * r)
 }
 
 /// Symmetric momentum equation, seed eq (15) with the viscous term of eq (29) added to the
@@ -77,10 +87,10 @@ pub fn hydrostatic_density_difference(rho0_g_over_c02_dot_x_ab: f64) -> f64 {
 
 /// XSPH velocity correction (Monaghan 1989; the `epsilon` term of the seed's eq (32)):
 /// the contribution `m_b / rho_bar_ab (v_b - v_a) W_ab` to `dr_a/dt - v_a`, before
-/// multiplying by `epsilon`.
+/// multiplying by `epsilon`; `inv_rho_bar = 1 / rho_bar_ab`.
 #[inline(always)]
-pub fn xsph<const D: usize>(m_b: f64, rho_bar: f64, v_ab: &Vector<D>, w: f64) -> Vector<D> {
-    v_ab * (-m_b / rho_bar * w)
+pub fn xsph<const D: usize>(m_b: f64, inv_rho_bar: f64, v_ab: &Vector<D>, w: f64) -> Vector<D> {
+    v_ab * (-m_b * inv_rho_bar * w)
 }
 
 /// The viscous time-step quantity of Monaghan & Kos (1999): `h |v_ab . r_ab| / (r^2 + eta^2)`

@@ -10,12 +10,13 @@
 
 use rayon::prelude::*;
 
-use crate::eos::{tait_pressure, tait_sound_speed};
+use crate::eos::tait_pressure_and_sound_speed;
 use crate::equations::{
     artificial_stress_coefficient, artificial_viscosity, balsara_switch, continuity,
-    hydrostatic_density_difference, molteni_colagrossi_diffusion, momentum_factor,
-    monaghan_artificial_stress, morris_monaghan_alpha_rate, morris_monaghan_decay_time,
-    signal_velocity, summation_density, velocity_curl, velocity_divergence, viscous_rate, xsph,
+    hydrostatic_density_difference, inverse_distance_and_mean_density,
+    molteni_colagrossi_diffusion, momentum_factor, monaghan_artificial_stress,
+    morris_monaghan_alpha_rate, morris_monaghan_decay_time, signal_velocity, summation_density,
+    velocity_curl, velocity_divergence, viscous_rate, xsph,
 };
 use crate::grid::CellGrid;
 use crate::kernel::Kernel;
@@ -315,14 +316,15 @@ fn interact_block<
         let v_ab = Vector::<D>::from_fn(|d, _| va[d] - blk.v[d][l]);
         let vr = v_ab.dot(&r_ab);
         let rho_bar = 0.5 * (rho_a + blk.rho[l]);
-        let vr_over_r = vr / r;
+        let (inv_r, inv_rho_bar) = inverse_distance_and_mean_density(r, rho_bar);
+        let vr_over_r = vr * inv_r;
         let v_sig = signal_velocity(ca, blk.c[l], vr_over_r, k.beta);
         let alpha = if ALPHA {
             0.5 * (alpha_a + blk_alpha.alpha[l])
         } else {
             k.alpha
         };
-        let pi_ab = artificial_viscosity(vr_over_r, v_sig, rho_bar, alpha);
+        let pi_ab = artificial_viscosity(vr_over_r, v_sig, inv_rho_bar, alpha);
         let mut f = momentum_factor(pa, blk.p_rho2[l], pi_ab);
         let w = if XSPH || STRESS {
             let w = kernel.w(r);
@@ -350,7 +352,7 @@ fn interact_block<
         let vis = if near { vis } else { 0.0 };
         sums.vis[l] = if vis > sums.vis[l] { vis } else { sums.vis[l] };
         if XSPH {
-            let dx = xsph(m_b, rho_bar, &v_ab, w);
+            let dx = xsph(m_b, inv_rho_bar, &v_ab, w);
             for d in 0..D {
                 sums.xsph[d][l] += dx[d];
             }
@@ -440,8 +442,9 @@ pub fn fluid_rates<
         .zip(out.c.par_iter_mut())
         .enumerate()
         .for_each(|(a, (p, c))| {
-            *p = tait_pressure(rho[a], rho0, c0, gamma) / (rho[a] * rho[a]);
-            *c = tait_sound_speed(rho[a], rho0, c0, gamma);
+            let (pressure, sound) = tait_pressure_and_sound_speed(rho[a], rho0, c0, gamma);
+            *p = pressure / (rho[a] * rho[a]);
+            *c = sound;
         });
     // Each particle's viscosity coefficient, with Balsara's switch of the last evaluation.
     let variable = params.variable_alpha;

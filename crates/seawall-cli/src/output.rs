@@ -9,6 +9,7 @@ use seawall_fluid::diagnostics::lift;
 use seawall_fluid::eos::tait_pressure;
 use seawall_fluid::{FluidParams, Particles, Vector};
 use seawall_vtk::{ArrayData, PointArray, PvdCollection, write_vtu};
+use std::borrow::Cow;
 
 /// Writes the frames of one run under `DIR/frames/`.
 pub struct FrameWriter {
@@ -84,24 +85,28 @@ impl FrameWriter {
         time: f64,
     ) -> io::Result<()> {
         let name = format!("frame_{:05}.vtu", self.count());
+        // Each array is built once and moved into the document (`write_vtu` copies only
+        // what it borrows: the density and mass, which the particles keep).
         let points: Vec<[f64; 3]> = p.x.iter().map(lift).collect();
-        let velocity: Vec<[f64; 3]> = p.v.iter().map(lift).collect();
-        let pressure: Vec<f64> = p
-            .rho
-            .iter()
-            .map(|&r| tait_pressure(r, params.rho0, params.c0, params.gamma))
-            .collect();
-        let id: Vec<i64> = p.id.iter().map(|&i| i as i64).collect();
         let arrays: Vec<PointArray<'_>> = self
             .fields
             .iter()
             .map(|f| {
                 let data = match f {
-                    OutputField::Velocity => ArrayData::Vectors3(&velocity),
-                    OutputField::Density => ArrayData::Scalars(&p.rho),
-                    OutputField::Pressure => ArrayData::Scalars(&pressure),
-                    OutputField::Mass => ArrayData::Scalars(&p.mass),
-                    OutputField::Id => ArrayData::Ints(&id),
+                    OutputField::Velocity => {
+                        ArrayData::Vectors3(Cow::Owned(p.v.iter().map(lift).collect()))
+                    }
+                    OutputField::Density => ArrayData::Scalars(Cow::Borrowed(&p.rho)),
+                    OutputField::Pressure => ArrayData::Scalars(Cow::Owned(
+                        p.rho
+                            .iter()
+                            .map(|&r| tait_pressure(r, params.rho0, params.c0, params.gamma))
+                            .collect(),
+                    )),
+                    OutputField::Mass => ArrayData::Scalars(Cow::Borrowed(&p.mass)),
+                    OutputField::Id => {
+                        ArrayData::Ints(Cow::Owned(p.id.iter().map(|&i| i as i64).collect()))
+                    }
                 };
                 PointArray {
                     name: f.name(),
@@ -109,7 +114,7 @@ impl FrameWriter {
                 }
             })
             .collect();
-        write_vtu(&self.dir.join(&name), &points, &arrays)?;
+        write_vtu(&self.dir.join(&name), Cow::Owned(points), arrays)?;
         self.pvd.push(time, &name)
     }
 }
@@ -122,7 +127,7 @@ fn at(path: &Path) -> impl FnOnce(io::Error) -> io::Error + '_ {
 /// Write the boundary particles of the walls as `dir/walls.vtu`.
 pub fn write_walls<const D: usize>(dir: &Path, x: &[Vector<D>]) -> io::Result<()> {
     let points: Vec<[f64; 3]> = x.iter().map(lift).collect();
-    write_vtu(&dir.join("walls.vtu"), &points, &[])
+    write_vtu(&dir.join("walls.vtu"), Cow::Owned(points), Vec::new())
 }
 
 /// Write `value` as pretty JSON to `path`, atomically.

@@ -2,8 +2,9 @@
 //!
 //! Checked against the peak resident memory that `seawall bench --particles 400000
 //! --steps 3 --threads 1 [--dimension 3]` reports for the same scene as `seawall check`
-//! (this machine, 2026-12-13): 2D, 399 618 particles: estimate 253 MB, measured 277 MB
-//! (-9 %); 3D, 400 554 particles: estimate 313 MB, measured 347 MB (-10 %).
+//! (2026-12-18, after the frame writer stopped copying the arrays it builds): 2D,
+//! 399 618 particles: estimate 241.6 MiB, measured 248.3 MiB (-3 %); 3D, 400 554
+//! particles: estimate 298.6 MiB, measured 325.1 MiB (-8 %).
 
 use crate::{FluidParams, IntegratorKind};
 
@@ -16,8 +17,9 @@ pub const BASELINE_BYTES: usize = 8 << 20;
 /// (`16 D + 20` each), the rates (`16 D + 32`), the predicted velocity and density
 /// (`8 D + 8`), the sort's order, cell keys and gather buffer (`8 D + 8`), the
 /// predictor-corrector's saved positions (`8 D`), and the buffers of a frame being
-/// written (361: points, velocity, pressure and ids padded to 3D, vtkio's copy of the
-/// arrays, their base64 text and the XML document). With a per-particle alpha (Balsara
+/// written (361, fitted to the measured peaks: points, velocity and pressure padded to 3D
+/// and moved into vtkio's document, the density it copies, the cells, their base64 text
+/// and the XML document). With a per-particle alpha (Balsara
 /// switch or variable alpha) the switch state and the pair alpha add 24; with variable
 /// alpha, alpha itself, its last good copy and its predicted value 24 more. (Measured on
 /// the 2D dam break at dp = 0.2 mm, 163 306 particles, 5 steps: both switches on raise the

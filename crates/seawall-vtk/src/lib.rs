@@ -12,6 +12,7 @@
 //! [`ArrayData::Ints`] are `Int64`, so values round-trip bit for bit; `.vtp` connectivity
 //! and offsets are `UInt64`.
 
+use std::borrow::Cow;
 use std::ffi::OsString;
 use std::fs::{self, File};
 use std::io::{self, Write};
@@ -61,15 +62,16 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> io::Result<()> {
     Ok(())
 }
 
-/// Data of one point array.
-#[derive(Clone, Copy, Debug)]
+/// Data of one point array, borrowed or owned: owned data is moved into the document
+/// without a copy (a frame of 10^6 particles holds each array once, not twice).
+#[derive(Clone, Debug)]
 pub enum ArrayData<'a> {
     /// One `f64` per point (written as `Float64`, 1 component).
-    Scalars(&'a [f64]),
+    Scalars(Cow<'a, [f64]>),
     /// One 3-vector per point (written as `Float64`, 3 components).
-    Vectors3(&'a [[f64; 3]]),
+    Vectors3(Cow<'a, [[f64; 3]]>),
     /// One integer per point (written as `Int64`, 1 component).
-    Ints(&'a [i64]),
+    Ints(Cow<'a, [i64]>),
 }
 
 impl ArrayData<'_> {
@@ -89,7 +91,7 @@ impl ArrayData<'_> {
 }
 
 /// A named point array.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Debug)]
 pub struct PointArray<'a> {
     /// Array name as shown in ParaView (plain text, no XML escaping needed).
     pub name: &'a str,
@@ -102,7 +104,7 @@ fn invalid_input(msg: String) -> io::Error {
 }
 
 /// Encode the points and arrays as a `.vtu` document (see the crate docs for the encoding).
-fn encode_vtu(points: &[[f64; 3]], arrays: &[PointArray<'_>]) -> io::Result<Vec<u8>> {
+fn encode_vtu(points: Cow<'_, [[f64; 3]]>, arrays: Vec<PointArray<'_>>) -> io::Result<Vec<u8>> {
     let n = points.len();
     // vtkio stores NumberOfPoints / NumberOfCells as u32 and panics beyond that.
     if u32::try_from(n).is_err() {
@@ -127,21 +129,22 @@ fn encode_vtu(points: &[[f64; 3]], arrays: &[PointArray<'_>]) -> io::Result<Vec<
         }
     }
 
+    let capacity = 64 + 8 * n * (3 + 2 * arrays.len()) * 4 / 3;
     let mut point_attrs = Vec::with_capacity(arrays.len());
     for a in arrays {
         let attr = match a.data {
-            ArrayData::Scalars(v) => Attribute::scalars(a.name, 1).with_data(v.to_vec()),
+            ArrayData::Scalars(v) => Attribute::scalars(a.name, 1).with_data(v.into_owned()),
             ArrayData::Vectors3(v) => {
-                Attribute::vectors(a.name).with_data(v.as_flattened().to_vec())
+                Attribute::vectors(a.name).with_data(v.into_owned().into_flattened())
             }
-            ArrayData::Ints(v) => Attribute::scalars(a.name, 1).with_data(v.to_vec()),
+            ArrayData::Ints(v) => Attribute::scalars(a.name, 1).with_data(v.into_owned()),
         };
         point_attrs.push(attr);
     }
 
     let n64 = n as u64;
     let piece = UnstructuredGridPiece {
-        points: points.as_flattened().to_vec().into(),
+        points: points.into_owned().into_flattened().into(),
         cells: Cells {
             cell_verts: VertexNumbers::XML {
                 connectivity: (0..n64).collect(),
@@ -154,10 +157,7 @@ fn encode_vtu(points: &[[f64; 3]], arrays: &[PointArray<'_>]) -> io::Result<Vec<
             cell: Vec::new(),
         },
     };
-    encode_xml(
-        DataSet::inline(piece),
-        64 + 8 * n * (3 + 2 * arrays.len()) * 4 / 3,
-    )
+    encode_xml(DataSet::inline(piece), capacity)
 }
 
 /// Encode one inline data set as a VTK XML document (see the crate docs for the encoding),
@@ -182,7 +182,12 @@ fn encode_xml(data: DataSet, capacity: usize) -> io::Result<Vec<u8>> {
 ///
 /// Every array must have exactly one tuple per point and a unique, non-empty name;
 /// otherwise an [`io::ErrorKind::InvalidInput`] error is returned and nothing is written.
-pub fn write_vtu(path: &Path, points: &[[f64; 3]], arrays: &[PointArray<'_>]) -> io::Result<()> {
+/// Owned points and arrays are moved into the document, borrowed ones copied.
+pub fn write_vtu(
+    path: &Path,
+    points: Cow<'_, [[f64; 3]]>,
+    arrays: Vec<PointArray<'_>>,
+) -> io::Result<()> {
     let bytes = encode_vtu(points, arrays)?;
     write_atomic(path, &bytes)
 }
@@ -449,19 +454,19 @@ mod tests {
         let ids = [i64::MIN, 0, i64::MAX];
         write_vtu(
             &path,
-            &points,
-            &[
+            Cow::Borrowed(&points),
+            vec![
                 PointArray {
                     name: "density",
-                    data: ArrayData::Scalars(&density),
+                    data: ArrayData::Scalars(Cow::Borrowed(&density)),
                 },
                 PointArray {
                     name: "velocity",
-                    data: ArrayData::Vectors3(&velocity),
+                    data: ArrayData::Vectors3(Cow::Borrowed(&velocity)),
                 },
                 PointArray {
                     name: "id",
-                    data: ArrayData::Ints(&ids),
+                    data: ArrayData::Ints(Cow::Borrowed(&ids)),
                 },
             ],
         )
@@ -501,7 +506,7 @@ mod tests {
     fn vtu_with_no_points_and_no_arrays() {
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("empty.vtu");
-        write_vtu(&path, &[], &[]).unwrap();
+        write_vtu(&path, Cow::Borrowed(&[]), vec![]).unwrap();
         let piece = read_piece(&path);
         assert_eq!(piece.num_points(), 0);
         assert_eq!(piece.cells.num_cells(), 0);
@@ -515,10 +520,10 @@ mod tests {
         let short = [1.0];
         let err = write_vtu(
             &path,
-            &pts,
-            &[PointArray {
+            Cow::Borrowed(&pts),
+            vec![PointArray {
                 name: "p",
-                data: ArrayData::Scalars(&short),
+                data: ArrayData::Scalars(Cow::Borrowed(&short)),
             }],
         )
         .unwrap_err();
@@ -526,9 +531,9 @@ mod tests {
         let ok = [1.0, 2.0];
         let a = PointArray {
             name: "p",
-            data: ArrayData::Scalars(&ok),
+            data: ArrayData::Scalars(Cow::Borrowed(&ok)),
         };
-        let err = write_vtu(&path, &pts, &[a, a]).unwrap_err();
+        let err = write_vtu(&path, Cow::Borrowed(&pts), vec![a.clone(), a]).unwrap_err();
         assert_eq!(err.kind(), io::ErrorKind::InvalidInput);
         assert!(!path.exists());
         assert!(!tmp_path(&path).exists());
@@ -816,23 +821,23 @@ mod tests {
             let name = format!("frame_{k:05}.vtu");
             write_vtu(
                 &frames.join(&name),
-                &pts,
-                &[
+                Cow::Borrowed(&pts),
+                vec![
                     PointArray {
                         name: "velocity",
-                        data: ArrayData::Vectors3(&vel),
+                        data: ArrayData::Vectors3(Cow::Borrowed(&vel)),
                     },
                     PointArray {
                         name: "density",
-                        data: ArrayData::Scalars(&rho),
+                        data: ArrayData::Scalars(Cow::Borrowed(&rho)),
                     },
                     PointArray {
                         name: "pressure",
-                        data: ArrayData::Scalars(&p),
+                        data: ArrayData::Scalars(Cow::Borrowed(&p)),
                     },
                     PointArray {
                         name: "id",
-                        data: ArrayData::Ints(&ids),
+                        data: ArrayData::Ints(Cow::Borrowed(&ids)),
                     },
                 ],
             )

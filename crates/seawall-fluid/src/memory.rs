@@ -19,10 +19,10 @@ pub const BASELINE_BYTES: usize = 8 << 20;
 /// predictor-corrector's saved positions (`8 D`), and the buffers of a frame being
 /// written (361, fitted to the measured peaks: points, velocity and pressure padded to 3D
 /// and moved into vtkio's document, the density it copies, the cells, their base64 text
-/// and the XML document). With a per-particle alpha (Balsara
-/// switch or variable alpha) the switch state and the pair alpha add 24; with variable
-/// alpha, alpha itself, its last good copy and its predicted value 24 more. (Measured on
-/// the 2D dam break at dp = 0.2 mm, 163 306 particles, 5 steps: both switches on raise the
+/// and the XML document). With a per-particle alpha (Balsara switch or variable alpha)
+/// the switch state and the pair alpha add 24; with variable alpha, alpha itself, its last
+/// good copy and its predicted value 24 more. (Measured on the 2D dam break at dp =
+/// 0.2 mm, 163 306 particles, 5 steps, before the frame change: both switches on raise the
 /// peak by 4.8 MiB, 31 bytes per particle, against the 48 counted here; the estimate is
 /// 111.3 MiB against a peak of 127.5 MiB, and 103.8 against 122.7 with them off.)
 pub fn bytes_per_particle<const D: usize>(params: &FluidParams<D>) -> usize {

@@ -1,6 +1,7 @@
 //! Benchmarks of the fluid core's hot paths on a fixed, jittered lattice of water at rest
-//! (Wendland C2, h = 1.3 dp): kernel evaluation, the neighbour grid build and the fused
-//! fluid pass, in 2D and 3D, on one thread and on all threads.
+//! (Wendland C2, and the cubic spline for the 2D pass, h = 1.3 dp): kernel evaluation, the
+//! neighbour grid build and the fused fluid pass, in 2D and 3D, on one thread and on all
+//! threads.
 //!
 //! `cargo bench -p seawall-fluid --bench fluid [-- FILTER]`
 //!
@@ -15,7 +16,7 @@ use std::time::{Duration, Instant};
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use seawall_fluid::grid::CellGrid;
-use seawall_fluid::kernel::{Kernel, WendlandC2};
+use seawall_fluid::kernel::{CubicSpline, Kernel, WendlandC2};
 use seawall_fluid::particles::Particles;
 use seawall_fluid::scheme::{Rates, fluid_rates};
 use seawall_fluid::{DensityMode, FluidParams, IntegratorKind, KernelKind, Vector};
@@ -107,11 +108,11 @@ fn grid_build<const D: usize>(c: &mut Criterion) {
     });
 }
 
-fn fluid_pass<const D: usize>(c: &mut Criterion) {
+fn fluid_pass<K: Kernel, const D: usize>(c: &mut Criterion, kernel_name: &str) {
     let dp = 0.01;
     let par = params::<D>(dp);
     let (p, grid) = lattice::<D>(100_000, dp);
-    let k = WendlandC2::new(D, par.h);
+    let k = K::new(D, par.h);
     let mut out = Rates::default();
     out.resize(p.len());
     let all = rayon::current_num_threads();
@@ -120,7 +121,7 @@ fn fluid_pass<const D: usize>(c: &mut Criterion) {
             .num_threads(threads)
             .build()
             .expect("a thread pool");
-        let name = format!("fluid_rates/{D}d_1e5_wendland_c2_threads_{threads}");
+        let name = format!("fluid_rates/{D}d_1e5_{kernel_name}_threads_{threads}");
         let mut pass = || {
             fluid_rates::<_, D, false, false, false, false>(
                 k,
@@ -151,6 +152,17 @@ fn fluid_pass<const D: usize>(c: &mut Criterion) {
     }
 }
 
+/// The 2D pass with the benchmark scene's kernel and with the dam-break cases' cubic spline
+/// (whose derivative has a division the Wendland kernel does not).
+fn fluid_pass_2d(c: &mut Criterion) {
+    fluid_pass::<WendlandC2, 2>(c, "wendland_c2");
+    fluid_pass::<CubicSpline, 2>(c, "cubic_spline");
+}
+
+fn fluid_pass_3d(c: &mut Criterion) {
+    fluid_pass::<WendlandC2, 3>(c, "wendland_c2");
+}
+
 fn config() -> Criterion {
     Criterion::default().sample_size(20)
 }
@@ -158,6 +170,6 @@ fn config() -> Criterion {
 criterion_group! {
     name = benches;
     config = config();
-    targets = kernel, grid_build::<2>, grid_build::<3>, fluid_pass::<2>, fluid_pass::<3>
+    targets = kernel, grid_build::<2>, grid_build::<3>, fluid_pass_2d, fluid_pass_3d
 }
 criterion_main!(benches);

@@ -93,11 +93,14 @@ pub fn xsph<const D: usize>(m_b: f64, inv_rho_bar: f64, v_ab: &Vector<D>, w: f64
     v_ab * (-m_b * inv_rho_bar * w)
 }
 
-/// The viscous time-step quantity of Monaghan & Kos (1999): `h |v_ab . r_ab| / (r^2 + eta^2)`
-/// with `eta^2 = 0.01 h^2`, maximised over neighbours.
+/// The viscous time-step quantity of Monaghan & Kos (1999), `h |v_ab . r_ab| / (r^2 + eta^2)`
+/// with `eta^2 = 0.01 h^2`, maximised over neighbours, as the fraction
+/// `(|v_ab . r_ab|, r^2 + eta^2)` without `h`: the pair loop keeps the largest by
+/// cross-multiplying and divides once per particle (a division per pair costs it several
+/// multiplications).
 #[inline(always)]
-pub fn viscous_rate(h: f64, vr: f64, r2: f64) -> f64 {
-    h * vr.abs() / (r2 + 0.01 * h * h)
+pub fn viscous_rate_fraction(h: f64, vr: f64, r2: f64) -> (f64, f64) {
+    (vr.abs(), r2 + 0.01 * h * h)
 }
 
 /// The contribution of neighbour `b` to the SPH velocity divergence (Monaghan 1992, as

@@ -47,12 +47,20 @@ pub trait Kernel: Copy + Send + Sync {
     fn w(&self, r: f64) -> f64;
     /// `(1/r) dW/dr`, finite at `r = 0`, so that `grad_a W_ab = r_ab * dw_r(|r_ab|)`.
     fn dw_r(&self, r: f64) -> f64;
+    /// [`Kernel::dw_r`] for `r > 0` given `inv_r = 1/r` as well, which the pair loop has:
+    /// a kernel whose derivative divides by `r` multiplies instead (a division costs the
+    /// vectorised pair loop several multiplications). Equal to `dw_r(r)` up to rounding.
+    #[inline(always)]
+    fn dw_r_with_inverse(&self, r: f64, _inv_r: f64) -> f64 {
+        self.dw_r(r)
+    }
 }
 
 /// Cubic B-spline, `W = sigma/h^D f(q)`, `f = 1 - 3/2 q^2 + 3/4 q^3` for `q < 1`,
 /// `1/4 (2 - q)^3` for `1 <= q < 2` (Monaghan 1992, eq 2.6).
 #[derive(Clone, Copy, Debug)]
 pub struct CubicSpline {
+    h: f64,
     inv_h: f64,
     sigma: f64,
 }
@@ -66,6 +74,7 @@ impl Kernel for CubicSpline {
             1.0 / PI
         };
         Self {
+            h,
             inv_h: 1.0 / h,
             sigma: c / h.powi(dim as i32),
         }
@@ -92,6 +101,20 @@ impl Kernel for CubicSpline {
         } else if q < 2.0 {
             let t = 2.0 - q;
             -0.75 * t * t / q
+        } else {
+            0.0
+        };
+        self.sigma * g * self.inv_h * self.inv_h
+    }
+    #[inline(always)]
+    fn dw_r_with_inverse(&self, r: f64, inv_r: f64) -> f64 {
+        let q = r * self.inv_h;
+        let g = if q < 1.0 {
+            -3.0 + 2.25 * q
+        } else if q < 2.0 {
+            let t = 2.0 - q;
+            // 1/q = h/r
+            -0.75 * t * t * (inv_r * self.h)
         } else {
             0.0
         };
@@ -256,6 +279,12 @@ mod tests {
             assert!(
                 (fd - k.dw_r(r)).abs() <= 1e-5 * (1.0 + fd.abs()),
                 "r={r}: {fd} vs {}",
+                k.dw_r(r)
+            );
+            let with_inverse = k.dw_r_with_inverse(r, 1.0 / r);
+            assert!(
+                (with_inverse - k.dw_r(r)).abs() <= 1e-14 * k.dw_r(r).abs(),
+                "r={r}: {with_inverse} given 1/r vs {}",
                 k.dw_r(r)
             );
             let g_plus = r * k.dw_r(r);

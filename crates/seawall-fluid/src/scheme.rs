@@ -16,7 +16,7 @@ use crate::equations::{
     hydrostatic_density_difference, inverse_distance_and_mean_density,
     molteni_colagrossi_diffusion, momentum_factor, monaghan_artificial_stress,
     morris_monaghan_alpha_rate, morris_monaghan_decay_time, signal_velocity, summation_density,
-    velocity_curl, velocity_divergence, viscous_rate, xsph,
+    velocity_curl, velocity_divergence, viscous_rate_fraction, xsph,
 };
 use crate::grid::CellGrid;
 use crate::kernel::Kernel;
@@ -159,6 +159,19 @@ impl<const D: usize> Block<D> {
         c: [0.0; LANES],
         mass: [0.0; LANES],
     };
+
+    /// Lane `l` becomes a copy of lane `from_l` of `from`.
+    #[inline(always)]
+    fn copy_lane(&mut self, l: usize, from: &Self, from_l: usize) {
+        for d in 0..D {
+            self.x[d][l] = from.x[d][from_l];
+            self.v[d][l] = from.v[d][from_l];
+        }
+        self.rho[l] = from.rho[from_l];
+        self.p_rho2[l] = from.p_rho2[from_l];
+        self.c[l] = from.c[from_l];
+        self.mass[l] = from.mass[from_l];
+    }
 }
 
 /// The per-particle inputs of the fused pass, in storage (cell) order.
@@ -174,7 +187,10 @@ struct Inputs<'a, const D: usize> {
 }
 
 /// The candidate neighbours of one cell (the points of the cells around it), packed in
-/// [`Block`]s in the grid's range order; the last block is padded.
+/// [`Block`]s in the grid's range order; the last block is padded. For each particle of
+/// the cell, [`Candidates::select_near`] copies the candidates inside its support into
+/// `near` (and `near_alphas`), so that the full pair terms are evaluated for neighbours
+/// only: a cell's candidates are about 3 (2D) to 6 (3D) times its particles' neighbours.
 struct Candidates<const D: usize> {
     cell: Option<usize>,
     /// The candidates' indices, in order.
@@ -182,6 +198,13 @@ struct Candidates<const D: usize> {
     blocks: Vec<Block<D>>,
     /// One per block with a per-particle `alpha`, else empty.
     alphas: Vec<BlockAlpha>,
+    /// Scratch: the positions in `blocks` (`block * LANES + lane`) of the current
+    /// particle's neighbours, then one spare entry.
+    near_at: Vec<u32>,
+    /// The current particle's neighbours, packed like `blocks`; the last block is padded.
+    near: Vec<Block<D>>,
+    /// One per `near` block with a per-particle `alpha`, else empty.
+    near_alphas: Vec<BlockAlpha>,
 }
 
 impl<const D: usize> Candidates<D> {
@@ -191,6 +214,59 @@ impl<const D: usize> Candidates<D> {
             index: Vec::new(),
             blocks: Vec::new(),
             alphas: Vec::new(),
+            near_at: Vec::new(),
+            near: Vec::new(),
+            near_alphas: Vec::new(),
+        }
+    }
+
+    /// Pack the candidates within the support of the particle at `xa` (`r^2 < s2`, the
+    /// particle itself excluded) into `near` and, with `alpha`, `near_alphas`, in the
+    /// candidates' order. The distance test is the one [`interact_block`] makes, so no
+    /// neighbour is lost and the padding it adds contributes nothing.
+    #[inline(always)]
+    fn select_near(&mut self, xa: &Vector<D>, s2: f64, alpha: bool) {
+        self.near_at.resize(self.blocks.len() * LANES + 1, 0);
+        let mut n = 0;
+        for (j, blk) in self.blocks.iter().enumerate() {
+            let mut r2 = [0.0; LANES];
+            for d in 0..D {
+                for (l, r2) in r2.iter_mut().enumerate() {
+                    let dx = xa[d] - blk.x[d][l];
+                    *r2 += dx * dx;
+                }
+            }
+            // Branch-free: every candidate is written, only a neighbour advances `n`.
+            for (l, &r2) in r2.iter().enumerate() {
+                self.near_at[n] = (j * LANES + l) as u32;
+                n += usize::from(r2 < s2 && r2 > 0.0);
+            }
+        }
+        let blocks = n.div_ceil(LANES);
+        self.near.resize(blocks, Block::PADDING);
+        for (k, &at) in self.near_at[..n].iter().enumerate() {
+            let (at, kb, kl) = (at as usize, k / LANES, k % LANES);
+            self.near[kb].copy_lane(kl, &self.blocks[at / LANES], at % LANES);
+        }
+        // The unused lanes of the last block.
+        let tail = n..blocks * LANES;
+        for k in tail.clone() {
+            self.near[k / LANES].copy_lane(k % LANES, &Block::PADDING, 0);
+        }
+        if alpha {
+            self.near_alphas.resize(blocks, BlockAlpha::PADDING);
+            for (k, &at) in self.near_at[..n].iter().enumerate() {
+                let (at, kb, kl) = (at as usize, k / LANES, k % LANES);
+                let from = &self.alphas[at / LANES];
+                let to = &mut self.near_alphas[kb];
+                to.alpha[kl] = from.alpha[at % LANES];
+                to.vol[kl] = from.vol[at % LANES];
+            }
+            for k in tail {
+                let to = &mut self.near_alphas[k / LANES];
+                to.alpha[k % LANES] = 0.0;
+                to.vol[k % LANES] = 0.0;
+            }
         }
     }
 
@@ -236,7 +312,10 @@ struct Sums<const D: usize> {
     acc: [[f64; LANES]; D],
     drho: [f64; LANES],
     xsph: [[f64; LANES]; D],
+    /// The largest viscous time-step quantity as numerator and denominator
+    /// ([`viscous_rate_fraction`]).
     vis: [f64; LANES],
+    vis_den: [f64; LANES],
 }
 
 /// The sums of `div v` and `curl v` (its z component alone in 2D) of particle `a`, for a
@@ -311,12 +390,12 @@ fn interact_block<
         // Every lane computes every term and a select discards it (a conditional load
         // of the kernel's constants would become a gather).
         let r = if near { r2 } else { k.s2 }.sqrt();
-        let dw_r = kernel.dw_r(r);
+        let rho_bar = 0.5 * (rho_a + blk.rho[l]);
+        let (inv_r, inv_rho_bar) = inverse_distance_and_mean_density(r, rho_bar);
+        let dw_r = kernel.dw_r_with_inverse(r, inv_r);
         let dw_r = if near { dw_r } else { 0.0 };
         let v_ab = Vector::<D>::from_fn(|d, _| va[d] - blk.v[d][l]);
         let vr = v_ab.dot(&r_ab);
-        let rho_bar = 0.5 * (rho_a + blk.rho[l]);
-        let (inv_r, inv_rho_bar) = inverse_distance_and_mean_density(r, rho_bar);
         let vr_over_r = vr * inv_r;
         let v_sig = signal_velocity(ca, blk.c[l], vr_over_r, k.beta);
         let alpha = if ALPHA {
@@ -348,9 +427,12 @@ fn interact_block<
             sums.drho[l] +=
                 molteni_colagrossi_diffusion(k.delta_h_c0, rho_a, blk.rho[l], drho_h, m_b, dw_r);
         }
-        let vis = viscous_rate(k.h, vr, r2);
-        let vis = if near { vis } else { 0.0 };
-        sums.vis[l] = if vis > sums.vis[l] { vis } else { sums.vis[l] };
+        // num / den > vis / vis_den, both denominators positive.
+        let (num, den) = viscous_rate_fraction(k.h, vr, r2);
+        let num = if near { num } else { 0.0 };
+        let bigger = num * sums.vis_den[l] > sums.vis[l] * den;
+        sums.vis[l] = if bigger { num } else { sums.vis[l] };
+        sums.vis_den[l] = if bigger { den } else { sums.vis_den[l] };
         if XSPH {
             let dx = xsph(m_b, inv_rho_bar, &v_ab, w);
             for d in 0..D {
@@ -487,15 +569,24 @@ pub fn fluid_rates<
                 drho: [0.0; LANES],
                 xsph: [[0.0; LANES]; D],
                 vis: [0.0; LANES],
+                vis_den: [1.0; LANES],
             };
             let mut grad = VelocityGradientSums {
                 div: [0.0; LANES],
                 curl: [[0.0; LANES]; 3],
             };
             let alpha_a = if ALPHA { inp.alpha[a] } else { 0.0 };
-            for (j, blk) in cand.blocks.iter().enumerate() {
+            // In 3D, 16 % of the candidates are neighbours: the full terms run over the
+            // neighbours alone. In 2D (a third) the selection costs more than it saves.
+            let (blocks, alphas) = if D == 3 {
+                cand.select_near(&x[a], k.s2, ALPHA);
+                (&cand.near, &cand.near_alphas)
+            } else {
+                (&cand.blocks, &cand.alphas)
+            };
+            for (j, blk) in blocks.iter().enumerate() {
                 let blk_alpha = if ALPHA {
-                    &cand.alphas[j]
+                    &alphas[j]
                 } else {
                     &BlockAlpha::PADDING
                 };
@@ -518,7 +609,9 @@ pub fn fluid_rates<
             *acc_a = Vector::<D>::from_fn(|d, _| sums.acc[d].iter().sum::<f64>()) + g;
             *drho_a = sums.drho.iter().sum();
             *xsph_a = Vector::<D>::from_fn(|d, _| sums.xsph[d].iter().sum::<f64>()) * eps;
-            *vis_a = sums.vis.iter().fold(0.0, |m, &r| if r > m { r } else { m });
+            *vis_a = (0..LANES)
+                .map(|l| k.h * sums.vis[l] / sums.vis_den[l])
+                .fold(0.0, |m, r| if r > m { r } else { m });
             if let Some(sw) = switch.as_mut().map(|s| &mut s[i]) {
                 let div: f64 = grad.div.iter().sum();
                 let curl = grad

@@ -3,6 +3,7 @@
 use std::collections::HashSet;
 
 use rayon::prelude::*;
+use seawall_fluid::diagnostics::first_failing;
 use seawall_fluid::{ExternalForces, FluidParams, FluidView, Vector};
 
 use crate::adami::{Lattice, WallParticles, solid_lattice};
@@ -173,9 +174,7 @@ where
         if tanks.is_empty() {
             return None;
         }
-        let i = x
-            .par_iter()
-            .position_first(|p| Self::outside(&tanks, p).is_some())?;
+        let i = first_failing(x.len(), |i| Self::outside(&tanks, &x[i]).is_some())?;
         Self::outside(&tanks, &x[i]).map(|w| (i, w))
     }
 

@@ -1,14 +1,29 @@
 //! Conserved quantities and the checks that stop a diverging run.
 //!
 //! The sums run over the particles in storage order on one thread, so that they are the
-//! same for any number of threads. Without dissipation (viscosity, XSPH, density diffusion,
+//! same for any number of threads; the checks find the first failing particle in storage
+//! order, in parallel. Without dissipation (viscosity, XSPH, density diffusion,
 //! sponge) and external forces, the seed's SPH equations conserve the total mass, linear
 //! and angular momentum, and the energy of its Lagrangian, eq (11): kinetic plus elastic
 //! (section III); gravity adds its potential energy and changes the momentum at the rate
 //! `M g`. In 2D the particle masses are per metre of span, and so is every sum below.
 
+use rayon::prelude::*;
+
 use crate::eos::tait_elastic_energy;
 use crate::{FluidParams, Particles, Vector};
+
+/// Particles per rayon task of the checks (a check is a few comparisons per particle).
+const SCAN_CHUNK: usize = 4096;
+
+/// The first index in `0..n` for which `fails` holds. Chunks of [`SCAN_CHUNK`] indices are
+/// searched in parallel and each one serially, so that the test costs no more than in a
+/// serial loop (rayon's `position_first` consults shared state at every item).
+pub fn first_failing(n: usize, fails: impl Fn(usize) -> bool + Sync) -> Option<usize> {
+    (0..n.div_ceil(SCAN_CHUNK))
+        .into_par_iter()
+        .find_map_first(|c| (c * SCAN_CHUNK..n.min((c + 1) * SCAN_CHUNK)).find(|&i| fails(i)))
+}
 
 /// Total mass `sum m` [kg].
 pub fn total_mass<const D: usize>(p: &Particles<D>) -> f64 {
@@ -156,36 +171,31 @@ pub fn first_invalid<const D: usize>(
     domain: Option<&([f64; D], [f64; D])>,
 ) -> Option<(usize, Criterion)> {
     let (lo, hi) = (rho0 / band, rho0 * band);
-    for i in 0..p.len() {
+    let invalid = |i: usize| {
         let finite = p.x[i].iter().all(|c| c.is_finite())
             && p.v[i].iter().all(|c| c.is_finite())
             && p.rho[i].is_finite();
         if !finite {
-            return Some((i, Criterion::NonFinite));
+            return Some(Criterion::NonFinite);
         }
         if p.rho[i] < lo || p.rho[i] > hi {
-            return Some((
-                i,
-                Criterion::DensityBand {
-                    rho: p.rho[i],
-                    band,
-                },
-            ));
+            return Some(Criterion::DensityBand {
+                rho: p.rho[i],
+                band,
+            });
         }
         if let Some((a, b)) = domain
             && (0..D).any(|d| p.x[i][d] < a[d] || p.x[i][d] > b[d])
         {
             let pad = |c: &[f64; D]| lift(&Vector::<D>::from(*c));
-            return Some((
-                i,
-                Criterion::OutsideDomain {
-                    lo: pad(a),
-                    hi: pad(b),
-                },
-            ));
+            return Some(Criterion::OutsideDomain {
+                lo: pad(a),
+                hi: pad(b),
+            });
         }
-    }
-    None
+        None
+    };
+    first_failing(p.len(), |i| invalid(i).is_some()).and_then(|i| invalid(i).map(|c| (i, c)))
 }
 
 #[cfg(test)]

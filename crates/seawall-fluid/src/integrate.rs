@@ -26,6 +26,10 @@ use crate::scheme::{Rates, Switch, summation_density_pass};
 use crate::timestep::stable_dt;
 use crate::{DensityMode, FluidParams, IntegratorKind, Particles, Vector};
 
+/// Particles per rayon task of the integrator's loops (each task a plain loop that the
+/// compiler inlines).
+const STEP_CHUNK: usize = 4096;
+
 /// Forces from outside the fluid (walls, bodies), added to the fluid accelerations, and
 /// the state of whatever exerts them (rigid bodies), which the fluid's integrator advances
 /// in step with the particles: the hooks below are called at the matching stages of the
@@ -293,16 +297,19 @@ impl<const D: usize> Simulation<D> {
         let continuity = self.params.density == DensityMode::Continuity;
         let Particles { x, v, rho, .. } = &mut self.particles;
         let r = &self.rates;
-        x.par_iter_mut()
-            .zip(v.par_iter_mut())
-            .zip(rho.par_iter_mut())
+        x.par_chunks_mut(STEP_CHUNK)
+            .zip(v.par_chunks_mut(STEP_CHUNK))
+            .zip(rho.par_chunks_mut(STEP_CHUNK))
             .enumerate()
-            .for_each(|(i, ((x, v), rho))| {
-                *v += r.acc[i] * (0.5 * dt);
-                if continuity {
-                    *rho += 0.5 * dt * r.drho[i];
+            .for_each(|(c, ((x, v), rho))| {
+                let first = c * STEP_CHUNK;
+                for i in 0..x.len() {
+                    v[i] += r.acc[first + i] * (0.5 * dt);
+                    if continuity {
+                        rho[i] += 0.5 * dt * r.drho[first + i];
+                    }
+                    x[i] += (v[i] + r.xsph[first + i]) * dt;
                 }
-                *x += (*v + r.xsph[i]) * dt;
             });
         kick_alpha(&mut self.particles.alpha, &self.rates.switch, 0.5 * dt);
         ext.kick(0.5 * dt);
@@ -313,25 +320,26 @@ impl<const D: usize> Simulation<D> {
         kick_alpha(&mut self.alpha_pred, &self.rates.switch, 0.5 * dt);
         self.v_pred.resize(n, Vector::zeros());
         self.rho_pred.resize(n, 0.0);
-        if continuity {
-            let (p, r) = (&self.particles, &self.rates);
-            self.v_pred
-                .par_iter_mut()
-                .zip(self.rho_pred.par_iter_mut())
-                .enumerate()
-                .for_each(|(i, (vp, rp))| {
-                    *vp = p.v[i] + r.acc[i] * (0.5 * dt);
-                    *rp = p.rho[i] + 0.5 * dt * r.drho[i];
-                });
-        } else {
+        if !continuity {
             self.summation_density();
-            let (p, r) = (&self.particles, &self.rates);
-            self.v_pred
-                .par_iter_mut()
-                .enumerate()
-                .for_each(|(i, vp)| *vp = p.v[i] + r.acc[i] * (0.5 * dt));
-            self.rho_pred.copy_from_slice(&self.particles.rho);
         }
+        let (p, r) = (&self.particles, &self.rates);
+        self.v_pred
+            .par_chunks_mut(STEP_CHUNK)
+            .zip(self.rho_pred.par_chunks_mut(STEP_CHUNK))
+            .enumerate()
+            .for_each(|(c, (vp, rp))| {
+                let first = c * STEP_CHUNK;
+                for i in 0..vp.len() {
+                    let j = first + i;
+                    vp[i] = p.v[j] + r.acc[j] * (0.5 * dt);
+                    rp[i] = if continuity {
+                        p.rho[j] + 0.5 * dt * r.drho[j]
+                    } else {
+                        p.rho[j]
+                    };
+                }
+            });
         let (vp, rp, ap) = (
             std::mem::take(&mut self.v_pred),
             std::mem::take(&mut self.rho_pred),
@@ -341,13 +349,16 @@ impl<const D: usize> Simulation<D> {
         (self.v_pred, self.rho_pred, self.alpha_pred) = (vp, rp, ap);
         let Particles { v, rho, .. } = &mut self.particles;
         let r = &self.rates;
-        v.par_iter_mut()
-            .zip(rho.par_iter_mut())
+        v.par_chunks_mut(STEP_CHUNK)
+            .zip(rho.par_chunks_mut(STEP_CHUNK))
             .enumerate()
-            .for_each(|(i, (v, rho))| {
-                *v += r.acc[i] * (0.5 * dt);
-                if continuity {
-                    *rho += 0.5 * dt * r.drho[i];
+            .for_each(|(c, (v, rho))| {
+                let first = c * STEP_CHUNK;
+                for i in 0..v.len() {
+                    v[i] += r.acc[first + i] * (0.5 * dt);
+                    if continuity {
+                        rho[i] += 0.5 * dt * r.drho[first + i];
+                    }
                 }
             });
         kick_alpha(&mut self.particles.alpha, &self.rates.switch, 0.5 * dt);
@@ -405,20 +416,29 @@ impl<const D: usize> Simulation<D> {
         kick_alpha(alpha, &self.rates.switch, tau);
     }
 
-    /// Re-sort the particles (and every per-particle array that persists) by cell.
+    /// Re-sort the particles by cell, with the per-particle arrays the step reads after the
+    /// sort: the viscosity switches, the last rates for the leapfrog's predicted state, and
+    /// the state at n of the predictor-corrector. The rest of the last evaluation's rates
+    /// (XSPH, `P/rho^2`, `c`, `vis`) and the leapfrog's predicted state are computed anew
+    /// after every sort.
     fn sort(&mut self) {
         let t0 = Instant::now();
         let (grid, order) = CellGrid::build(&self.particles.x, self.support());
         self.grid = grid;
         self.particles.permute(&order);
-        permute(&mut self.rates.acc, &order);
-        permute(&mut self.rates.drho, &order);
-        permute(&mut self.rates.xsph, &order);
         permute(&mut self.rates.switch, &order);
-        permute(&mut self.alpha_pred, &order);
-        permute(&mut self.x0, &order);
-        permute(&mut self.v_pred, &order);
-        permute(&mut self.rho_pred, &order);
+        match self.params.integrator {
+            IntegratorKind::Leapfrog => {
+                permute(&mut self.rates.acc, &order);
+                permute(&mut self.rates.drho, &order);
+            }
+            IntegratorKind::PredictorCorrector => {
+                permute(&mut self.alpha_pred, &order);
+                permute(&mut self.x0, &order);
+                permute(&mut self.v_pred, &order);
+                permute(&mut self.rho_pred, &order);
+            }
+        }
         self.phases.neighbour_search += t0.elapsed().as_secs_f64();
     }
 
@@ -534,9 +554,13 @@ impl<const D: usize> Simulation<D> {
 /// then empty).
 fn kick_alpha(alpha: &mut [f64], switch: &[Switch], tau: f64) {
     alpha
-        .par_iter_mut()
-        .zip(switch.par_iter())
-        .for_each(|(a, s)| *a += tau * s.dalpha);
+        .par_chunks_mut(STEP_CHUNK)
+        .zip(switch.par_chunks(STEP_CHUNK))
+        .for_each(|(alpha, switch)| {
+            for (a, s) in alpha.iter_mut().zip(switch) {
+                *a += tau * s.dalpha;
+            }
+        });
 }
 
 #[cfg(test)]

@@ -3,9 +3,17 @@
 //! and the combined sound/viscous condition
 //! `dt_cv = min_a h / (c_a + max_b h |v_ab . r_ab| / (r_ab^2 + 0.01 h^2))`.
 
+use rayon::prelude::*;
+
 use crate::Vector;
 
+/// Particles per rayon task of the reductions.
+const MIN_CHUNK: usize = 4096;
+
 /// The stable time step for accelerations `acc`, sound speeds `c` and viscous rates `vis`.
+/// The largest `|a|^2` and `c + vis` are found first (a maximum does not depend on the
+/// order, so on the thread count), then `dt_cv = h / max(c + vis)`: the same value as the
+/// smallest `h / (c + vis)`, since a rounded division falls as its divisor grows.
 pub fn stable_dt<const D: usize>(
     h: f64,
     cfl: f64,
@@ -14,19 +22,26 @@ pub fn stable_dt<const D: usize>(
     vis: &[f64],
 ) -> f64 {
     let amax = acc
-        .iter()
+        .par_iter()
+        .with_min_len(MIN_CHUNK)
         .map(|a| a.norm_squared())
-        .fold(0.0, f64::max)
+        .reduce(|| 0.0, f64::max)
         .sqrt();
     let dt_f = if amax > 0.0 {
         (h / amax).sqrt()
     } else {
         f64::INFINITY
     };
-    let dt_cv = c
-        .iter()
+    let signal = c
+        .par_iter()
+        .with_min_len(MIN_CHUNK)
         .zip(vis)
-        .map(|(c, m)| h / (c + m))
-        .fold(f64::INFINITY, f64::min);
+        .map(|(c, m)| c + m)
+        .reduce(|| 0.0, f64::max);
+    let dt_cv = if signal > 0.0 {
+        h / signal
+    } else {
+        f64::INFINITY
+    };
     cfl * dt_f.min(dt_cv)
 }

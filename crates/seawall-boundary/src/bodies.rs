@@ -559,7 +559,11 @@ where
                     }),
                     BodyForce::MonaghanKos => {
                         let local = body.to_local(&xa);
-                        let (y, foot) = <Dim<D> as WallDim<D>>::project(&body.surface, &local);
+                        let Some((y, foot)) =
+                            <Dim<D> as WallDim<D>>::project_within(&body.surface, &local, 2.0 * h)
+                        else {
+                            return;
+                        };
                         if y < 2.0 * h && y > 0.0 {
                             let inside = <Dim<D> as BodyDim<D>>::contains(&body.solid, &local);
                             let n_local = if inside { foot - local } else { local - foot } / y;

@@ -21,6 +21,10 @@ pub trait WallDim<const D: usize> {
     fn sample(shape: &Self::Shape, ds: f64) -> Vec<Vector<D>>;
     /// Distance from `p` to the surface and the closest point on it.
     fn project(shape: &Self::Shape, p: &Vector<D>) -> (f64, Vector<D>);
+    /// [`Self::project`] where the surface comes within `max` of `p`, else `None`: parry's
+    /// bounding-volume tree then skips the segments or triangles farther than `max`, which
+    /// are all of them for most fluid particles.
+    fn project_within(shape: &Self::Shape, p: &Vector<D>, max: f64) -> Option<(f64, Vector<D>)>;
     /// Distance from `p` to the surface.
     fn distance(shape: &Self::Shape, p: &Vector<D>) -> f64 {
         Self::project(shape, p).0
@@ -86,6 +90,14 @@ impl WallDim<2> for Dim<2> {
         let q = parry2d_f64::math::Vector::new(p[0], p[1]);
         let f = shape.project_local_point(q, false).point;
         ((f - q).length(), Vector::<2>::new(f.x, f.y))
+    }
+
+    fn project_within(shape: &Self::Shape, p: &Vector<2>, max: f64) -> Option<(f64, Vector<2>)> {
+        let q = parry2d_f64::math::Vector::new(p[0], p[1]);
+        let f = shape
+            .project_local_point_with_max_dist(q, false, max)?
+            .point;
+        Some(((f - q).length(), Vector::<2>::new(f.x, f.y)))
     }
 
     fn inside_box(min: &[f64], max: &[f64], p: &Vector<2>) -> bool {
@@ -177,6 +189,14 @@ impl WallDim<3> for Dim<3> {
         ((f - q).length(), Vector::<3>::new(f.x, f.y, f.z))
     }
 
+    fn project_within(shape: &Self::Shape, p: &Vector<3>, max: f64) -> Option<(f64, Vector<3>)> {
+        let q = parry3d_f64::math::Vector::new(p[0], p[1], p[2]);
+        let f = shape
+            .project_local_point_with_max_dist(q, false, max)?
+            .point;
+        Some(((f - q).length(), Vector::<3>::new(f.x, f.y, f.z)))
+    }
+
     fn inside_box(min: &[f64], max: &[f64], p: &Vector<3>) -> bool {
         use parry3d_f64::math::Vector as P;
         let half = P::new(
@@ -191,5 +211,43 @@ impl WallDim<3> for Dim<3> {
         );
         parry3d_f64::shape::Cuboid::new(half)
             .contains_local_point(P::new(p[0], p[1], p[2]) - centre)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `project_within` finds what `project` finds inside its reach and nothing beyond.
+    fn check_project_within<const D: usize>(spec: &WallSpec, points: &[Vector<D>])
+    where
+        Dim<D>: WallDim<D>,
+    {
+        let shape = <Dim<D> as WallDim<D>>::surface(spec).unwrap();
+        for p in points {
+            let (y, foot) = <Dim<D> as WallDim<D>>::project(&shape, p);
+            for max in [0.5 * y, 1.5 * y] {
+                let within = <Dim<D> as WallDim<D>>::project_within(&shape, p, max);
+                if y < max {
+                    assert_eq!(within, Some((y, foot)), "{p:?} within {max}");
+                } else {
+                    assert_eq!(within, None, "{p:?} within {max}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn projection_within_a_reach_matches_the_full_projection() {
+        let tank = |d: usize| WallSpec::Tank {
+            min: vec![0.0; d],
+            max: vec![1.0; d],
+            open_top: true,
+        };
+        let v2 = |x: f64, y: f64| Vector::<2>::new(x, y);
+        check_project_within(&tank(2), &[v2(0.5, 0.3), v2(0.1, 0.9), v2(0.98, 0.02)]);
+        let v3 = |x: f64, y: f64, z: f64| Vector::<3>::new(x, y, z);
+        let inside = [v3(0.5, 0.5, 0.3), v3(0.1, 0.8, 0.9), v3(0.97, 0.5, 0.02)];
+        check_project_within(&tank(3), &inside);
     }
 }

@@ -136,7 +136,9 @@ where
         let range = 2.0 * self.h;
         let mut acc = Vector::<D>::zeros();
         for shape in &self.shapes {
-            let (y, foot) = <Dim<D> as WallDim<D>>::project(shape, p);
+            let Some((y, foot)) = <Dim<D> as WallDim<D>>::project_within(shape, p, range) else {
+                continue;
+            };
             if y < range && y > 0.0 {
                 acc += (p - foot) / y * monaghan_kos_acceleration(y, self.h, self.c0);
             }

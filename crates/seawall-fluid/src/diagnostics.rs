@@ -263,6 +263,18 @@ mod tests {
     }
 
     #[test]
+    fn the_first_failing_index_is_found_across_chunks() {
+        let n = 3 * SCAN_CHUNK + 17;
+        for first in [0, 5, SCAN_CHUNK - 1, SCAN_CHUNK, 2 * SCAN_CHUNK + 3, n - 1] {
+            // Every index from `first` on fails, and one more in the last chunk.
+            let fails = |i: usize| i >= first || i == n - 2;
+            assert_eq!(first_failing(n, fails), Some(first.min(n - 2)));
+        }
+        assert_eq!(first_failing(n, |_| false), None);
+        assert_eq!(first_failing(0, |_| true), None);
+    }
+
+    #[test]
     fn first_invalid_names_each_criterion_and_the_first_offender() {
         let p = three();
         let domain = ([-2.0, -2.0], [2.0, 3.0]);

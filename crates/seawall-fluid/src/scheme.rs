@@ -187,10 +187,11 @@ struct Inputs<'a, const D: usize> {
 }
 
 /// The candidate neighbours of one cell (the points of the cells around it), packed in
-/// [`Block`]s in the grid's range order; the last block is padded. For each particle of
-/// the cell, [`Candidates::select_near`] copies the candidates inside its support into
+/// [`Block`]s in the grid's range order; the last block is padded. In 3D, for each particle
+/// of the cell, [`Candidates::select_near`] copies the candidates inside its support into
 /// `near` (and `near_alphas`), so that the full pair terms are evaluated for neighbours
-/// only: a cell's candidates are about 3 (2D) to 6 (3D) times its particles' neighbours.
+/// only: a cell's candidates are about 6 times its particles' neighbours in 3D (3 in 2D,
+/// where the copy costs more than it saves).
 struct Candidates<const D: usize> {
     cell: Option<usize>,
     /// The candidates' indices, in order.
@@ -466,7 +467,8 @@ fn interact_block<
 /// `f_a` and `d alpha_a / dt` (from this evaluation's `div v`) in `out.switch`.
 ///
 /// Each cell's candidate neighbours are packed into [`Block`]s once, and every particle
-/// of the cell runs over them [`LANES`] at a time without branches. The lanes are summed
+/// of the cell runs over them (in 3D over its neighbours among them, copied into blocks of
+/// their own) [`LANES`] at a time without branches. The lanes are summed
 /// in a fixed order, so the result does not depend on the thread count. Only the body of a
 /// chunk of particles is compiled per kernel and set of terms; the parallel loops around it
 /// are shared.

@@ -45,3 +45,40 @@ pub fn stable_dt<const D: usize>(
     };
     cfl * dt_f.min(dt_cv)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `h / max(c + vis)` is the smallest `h / (c + vis)`, bit for bit.
+    #[test]
+    fn the_time_step_is_the_smallest_over_the_particles() {
+        let n = 10_000;
+        let mut s = 0x2545_f491_4f6c_dd1d_u64;
+        let mut next = || {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            (s >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let c: Vec<f64> = (0..n).map(|_| 20.0 + next()).collect();
+        let vis: Vec<f64> = (0..n).map(|_| 5.0 * next()).collect();
+        let acc: Vec<Vector<2>> = (0..n)
+            .map(|_| Vector::<2>::new(next() - 0.5, -9.81 + next()))
+            .collect();
+        let (h, cfl) = (0.0013, 0.2);
+        let dt_f = acc
+            .iter()
+            .map(|a| (h / a.norm()).sqrt())
+            .fold(f64::INFINITY, f64::min);
+        let dt_cv = c
+            .iter()
+            .zip(&vis)
+            .map(|(c, m)| h / (c + m))
+            .fold(f64::INFINITY, f64::min);
+        assert_eq!(
+            stable_dt(h, cfl, &acc, &c, &vis).to_bits(),
+            (cfl * dt_f.min(dt_cv)).to_bits()
+        );
+    }
+}

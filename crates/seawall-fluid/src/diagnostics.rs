@@ -2,11 +2,11 @@
 //!
 //! The sums run over the particles in storage order on one thread, so that they are the
 //! same for any number of threads; the checks find the first failing particle in storage
-//! order, in parallel. Without dissipation (viscosity, XSPH, density diffusion,
-//! sponge) and external forces, the seed's SPH equations conserve the total mass, linear
-//! and angular momentum, and the energy of its Lagrangian, eq (11): kinetic plus elastic
-//! (section III); gravity adds its potential energy and changes the momentum at the rate
-//! `M g`. In 2D the particle masses are per metre of span, and so is every sum below.
+//! order, in parallel. Without dissipation (viscosity, XSPH, density diffusion, sponge) and
+//! external forces, the seed's SPH equations conserve the total mass, linear and angular
+//! momentum, and the energy of its Lagrangian, eq (11): kinetic plus elastic (section III);
+//! gravity adds its potential energy and changes the momentum at the rate `M g`. In 2D the
+//! particle masses are per metre of span, and so is every sum below.
 
 use rayon::prelude::*;
 

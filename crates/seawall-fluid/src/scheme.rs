@@ -468,10 +468,9 @@ fn interact_block<
 ///
 /// Each cell's candidate neighbours are packed into [`Block`]s once, and every particle
 /// of the cell runs over them (in 3D over its neighbours among them, copied into blocks of
-/// their own) [`LANES`] at a time without branches. The lanes are summed
-/// in a fixed order, so the result does not depend on the thread count. Only the body of a
-/// chunk of particles is compiled per kernel and set of terms; the parallel loops around it
-/// are shared.
+/// their own) [`LANES`] at a time without branches. The lanes are summed in a fixed order,
+/// so the result does not depend on the thread count. Only the body of a chunk of particles
+/// is compiled per kernel and set of terms; the parallel loops around it are shared.
 #[allow(clippy::too_many_arguments)]
 pub fn fluid_rates<
     K: Kernel,

@@ -260,7 +260,7 @@ impl<const D: usize> Simulation<D> {
     }
 
     fn step_inner(&mut self, ext: &mut dyn ExternalForces<D>) -> Result<(), StepError> {
-        self.last_good.clone_from(&self.particles);
+        self.last_good.copy_from(&self.particles);
         match self.params.integrator {
             IntegratorKind::Leapfrog => self.leapfrog(ext),
             IntegratorKind::PredictorCorrector => self.predictor_corrector(ext),

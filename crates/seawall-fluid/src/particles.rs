@@ -46,6 +46,17 @@ impl<const D: usize> Particles<D> {
         self.x.is_empty()
     }
 
+    /// Make `self` a copy of `other`, each field copied by chunks in parallel (the step
+    /// keeps the last good state this way; `clone_from` copies on one thread).
+    pub fn copy_from(&mut self, other: &Self) {
+        copy(&mut self.x, &other.x);
+        copy(&mut self.v, &other.v);
+        copy(&mut self.rho, &other.rho);
+        copy(&mut self.mass, &other.mass);
+        copy(&mut self.id, &other.id);
+        copy(&mut self.alpha, &other.alpha);
+    }
+
     /// Re-order every field so that new index `k` holds old index `order[k]`.
     pub fn permute(&mut self, order: &[u32]) {
         permute(&mut self.x, order);
@@ -55,6 +66,20 @@ impl<const D: usize> Particles<D> {
         permute(&mut self.id, order);
         permute(&mut self.alpha, order);
     }
+}
+
+/// `dst <- src`, by chunks in parallel once `dst` has the length of `src`.
+fn copy<T: Copy + Send + Sync>(dst: &mut Vec<T>, src: &[T]) {
+    use rayon::prelude::*;
+    const CHUNK: usize = 16384;
+    if dst.len() != src.len() {
+        dst.clear();
+        dst.extend_from_slice(src);
+        return;
+    }
+    dst.par_chunks_mut(CHUNK)
+        .zip(src.par_chunks(CHUNK))
+        .for_each(|(d, s)| d.copy_from_slice(s));
 }
 
 /// Gather `data` through `order`: `data[k] <- data[order[k]]`.

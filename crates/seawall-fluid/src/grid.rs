@@ -5,7 +5,12 @@
 //! the x index running fastest, the three cells of a row are one contiguous index range,
 //! so a neighbour query visits `3^(D-1)` contiguous ranges.
 
+use rayon::prelude::*;
+
 use crate::Vector;
+
+/// Points per rayon task of the grid build.
+const CHUNK: usize = 16384;
 
 /// A cell grid over a set of points sorted by cell.
 #[derive(Clone, Debug)]
@@ -22,12 +27,19 @@ impl<const D: usize> CellGrid<D> {
     /// holds old index `order[k]`) in which the points must be stored for it to apply.
     /// The sort is stable, so the result does not depend on threads.
     pub fn build(x: &[Vector<D>], cell: f64) -> (Self, Vec<u32>) {
-        let mut lo = Vector::<D>::repeat(f64::INFINITY);
-        let mut hi = Vector::<D>::repeat(f64::NEG_INFINITY);
-        for p in x {
-            lo = lo.inf(p);
-            hi = hi.sup(p);
-        }
+        // The bounding box and each point's cell in parallel (a minimum and a maximum do not
+        // depend on the order); the counting sort itself is serial.
+        let none = || {
+            (
+                Vector::<D>::repeat(f64::INFINITY),
+                Vector::<D>::repeat(f64::NEG_INFINITY),
+            )
+        };
+        let (mut lo, mut hi) = x
+            .par_iter()
+            .with_min_len(CHUNK)
+            .fold(none, |(lo, hi), p| (lo.inf(p), hi.sup(p)))
+            .reduce(none, |a, b| (a.0.inf(&b.0), a.1.sup(&b.1)));
         if x.is_empty() {
             lo = Vector::zeros();
             hi = Vector::zeros();
@@ -45,7 +57,11 @@ impl<const D: usize> CellGrid<D> {
             cell_start: Vec::new(),
         };
         let ncells: usize = dims.iter().product();
-        let cells: Vec<u32> = x.iter().map(|p| grid.cell_of(p) as u32).collect();
+        let cells: Vec<u32> = x
+            .par_iter()
+            .with_min_len(CHUNK)
+            .map(|p| grid.cell_of(p) as u32)
+            .collect();
         let mut count = vec![0u32; ncells + 1];
         for &c in &cells {
             count[c as usize + 1] += 1;

@@ -54,6 +54,8 @@ pub struct BoundaryParticles<const D: usize> {
     /// Masses (the fluid particle mass for static walls, so the mass factor is 1).
     pub mass: Vec<f64>,
     grid: CellGrid<D>,
+    /// Per cell of `grid`: whether any boundary particle lies in it or next to it.
+    occupied: Vec<bool>,
     h: f64,
     k_over_beta: f64,
 }
@@ -68,6 +70,7 @@ impl<const D: usize> BoundaryParticles<D> {
         Self {
             mass: vec![mass; x.len()],
             x,
+            occupied: grid.occupied_neighbourhoods(),
             grid,
             h,
             k_over_beta,
@@ -98,6 +101,11 @@ impl<const D: usize> BoundaryParticles<D> {
             .enumerate()
             .for_each(|(a, acc_a)| {
                 let xa = x[a];
+                // Most fluid particles are far from every wall: one look-up skips them.
+                match self.grid.neighbourhood_of(&xa) {
+                    Some(c) if self.occupied[c] => {}
+                    _ => return,
+                }
                 let mut f = Vector::<D>::zeros();
                 self.grid.for_each_range(&xa, |range| {
                     for k in range {

@@ -135,15 +135,39 @@ impl<const D: usize> CellGrid<D> {
     /// neighbours of `p` (within one cell size).
     #[inline(always)]
     pub fn for_each_range(&self, p: &Vector<D>, f: impl FnMut(std::ops::Range<usize>)) {
-        // A point outside the grid (a query for another point set) has no neighbours
-        // unless it is within one cell of it.
-        for d in 0..D {
-            let k = (p[d] - self.origin[d]) * self.inv_cell;
-            if k < -1.0 || k > self.dims[d] as f64 + 1.0 {
-                return;
-            }
+        if self.in_reach(p) {
+            self.ranges_around(self.coords(p), f);
         }
-        self.ranges_around(self.coords(p), f);
+    }
+
+    /// Whether `p` may have neighbours among the points: a point outside the grid (a query
+    /// for another point set) has none unless it is within one cell of it.
+    #[inline(always)]
+    fn in_reach(&self, p: &Vector<D>) -> bool {
+        (0..D).all(|d| {
+            let k = (p[d] - self.origin[d]) * self.inv_cell;
+            (-1.0..=self.dims[d] as f64 + 1.0).contains(&k)
+        })
+    }
+
+    /// The cell whose neighbourhood [`Self::for_each_range`] visits for `p`, or `None` where
+    /// it visits none; with [`Self::occupied_neighbourhoods`], a query can skip the empty
+    /// ones without visiting them.
+    #[inline(always)]
+    pub fn neighbourhood_of(&self, p: &Vector<D>) -> Option<usize> {
+        self.in_reach(p).then(|| self.cell_of(p))
+    }
+
+    /// For each cell, whether it or a cell adjacent to it holds a point.
+    pub fn occupied_neighbourhoods(&self) -> Vec<bool> {
+        let cells = self.cell_start.len().saturating_sub(1);
+        (0..cells)
+            .map(|c| {
+                let mut any = false;
+                self.for_each_range_of_cell(c, |range| any |= !range.is_empty());
+                any
+            })
+            .collect()
     }
 
     /// Calls `f(range)` for each contiguous range of sorted point indices in `cell` and
@@ -263,7 +287,8 @@ mod tests {
             Vector::<3>::new(0.0, 0.0, 2.0),
             Vector::<3>::new(1.0, 0.5, 2.3),
         );
-        let mut checked = 0;
+        let occupied = grid.occupied_neighbourhoods();
+        let (mut checked, mut skipped) = (0, 0);
         for k in 0..3000 {
             // Points in the box widened by three cells, and a few far away.
             let far = if k % 10 == 0 { 100.0 } else { 1.0 };
@@ -280,8 +305,15 @@ mod tests {
                 .collect();
             assert_eq!(found, brute, "{q:?}");
             checked += usize::from(!brute.is_empty());
+            // The neighbourhood look-up skips a query only where no range holds a point.
+            let mut any = false;
+            grid.for_each_range(&q, |r| any |= !r.is_empty());
+            let occupied = grid.neighbourhood_of(&q).is_some_and(|c| occupied[c]);
+            assert_eq!(occupied, any, "{q:?}");
+            skipped += usize::from(!occupied);
         }
         assert!(checked > 300, "{checked}");
+        assert!(skipped > 300, "{skipped}");
         // The 2D grid too, on its axis of clamping.
         let x2 = vec![Vector2::new(0.0, 0.0), Vector2::new(0.05, 0.0)];
         let (grid2, _) = CellGrid::build(&x2, cell);

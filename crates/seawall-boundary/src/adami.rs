@@ -90,9 +90,10 @@ impl<const D: usize> WallParticles<D> {
     pub fn move_to(&mut self, x: &[Vector<D>], v: &[Vector<D>], a: &[Vector<D>]) {
         let (grid, order) = CellGrid::build(x, self.support);
         self.grid = grid;
-        self.x = order.iter().map(|&o| x[o as usize]).collect();
-        self.v = order.iter().map(|&o| v[o as usize]).collect();
-        self.a = order.iter().map(|&o| a[o as usize]).collect();
+        for (to, from) in [(&mut self.x, x), (&mut self.v, v), (&mut self.a, a)] {
+            to.clear();
+            to.extend(order.iter().map(|&o| from[o as usize]));
+        }
     }
 
     /// Their lattice spacing, the fluid's `dp` [m].
@@ -515,6 +516,19 @@ mod tests {
         fluid
     }
 
+    /// The fill of `walls` to `depth` on the lattice of spacing `dp` anchored at zero.
+    fn fill<const D: usize>(
+        walls: &[WallSpec],
+        dp: f64,
+        depth: f64,
+    ) -> Result<Vec<Vector<D>>, String> {
+        let lattice = Lattice {
+            anchor: [0.0; D],
+            dp,
+        };
+        solid_lattice::<D>(walls, &lattice, depth)
+    }
+
     #[test]
     fn a_tank_shell_fills_the_corners_and_nothing_inside() {
         let (dp, depth) = (0.1, 0.26);
@@ -523,15 +537,7 @@ mod tests {
             max: vec![1.0, 0.5],
             open_top: true,
         };
-        let pts = solid_lattice::<2>(
-            &[tank],
-            &Lattice {
-                anchor: [0.0; 2],
-                dp,
-            },
-            depth,
-        )
-        .unwrap();
+        let pts = fill::<2>(&[tank], dp, depth).unwrap();
         // Three layers (0.05, 0.15, 0.25 behind each face): floor 16 x 3, sides 2 x 3 x 5.
         assert_eq!(pts.len(), 16 * 3 + 2 * 3 * 5);
         assert!(
@@ -553,15 +559,7 @@ mod tests {
         let gate = WallSpec::Polyline {
             points: vec![[0.5, 0.0], [0.5, 1.0]],
         };
-        let pts = solid_lattice::<2>(
-            &[gate],
-            &Lattice {
-                anchor: [0.0; 2],
-                dp: 0.1,
-            },
-            0.26,
-        )
-        .unwrap();
+        let pts = fill::<2>(&[gate], 0.1, 0.26).unwrap();
         assert!(!pts.is_empty());
         assert!(pts.iter().all(|p| p[0] > 0.5 && p[0] < 0.5 + 0.26));
         // A beach from offshore (left) to onshore: the solid lies under it.
@@ -588,15 +586,7 @@ mod tests {
             triangles: vec![[0, 1, 2], [0, 2, 3]],
         };
         let (dp, depth) = (0.1, 0.26);
-        let pts = solid_lattice::<3>(
-            &[gate],
-            &Lattice {
-                anchor: [0.0; 3],
-                dp,
-            },
-            depth,
-        )
-        .unwrap();
+        let pts = fill::<3>(&[gate], dp, depth).unwrap();
         assert!(
             pts.iter().all(|p| p[0] < 1.0 && p[0] > 1.0 - depth),
             "{pts:?}"
@@ -612,15 +602,7 @@ mod tests {
         let poly = WallSpec::Polyline {
             points: vec![[0.0, 0.0], [1.0, 0.0]],
         };
-        let err = solid_lattice::<3>(
-            &[poly],
-            &Lattice {
-                anchor: [0.0; 3],
-                dp,
-            },
-            depth,
-        )
-        .unwrap_err();
+        let err = fill::<3>(&[poly], dp, depth).unwrap_err();
         assert!(err.contains("walls[0]") && err.contains("2D"), "{err}");
     }
 
@@ -661,15 +643,7 @@ mod tests {
         let floor = WallSpec::Polyline {
             points: vec![[0.0, 0.0], [0.4, 0.0]],
         };
-        let pts = solid_lattice::<2>(
-            &[floor],
-            &Lattice {
-                anchor: [0.0; 2],
-                dp,
-            },
-            2.0 * fluid.h,
-        )
-        .unwrap();
+        let pts = fill::<2>(&[floor], dp, 2.0 * fluid.h).unwrap();
         let mut walls = WallParticles::new(pts, mass[0], &fluid);
         let mut acc = vec![Vector::<2>::zeros(); x.len()];
         let mut drho = vec![0.0; x.len()];

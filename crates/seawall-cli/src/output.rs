@@ -85,8 +85,8 @@ impl FrameWriter {
         time: f64,
     ) -> io::Result<()> {
         let name = format!("frame_{:05}.vtu", self.count());
-        // Each array is built once and moved into the document (`write_vtu` copies only
-        // what it borrows: the density and mass, which the particles keep).
+        // Only what the particles do not hold is built (points and velocity padded to 3D,
+        // the pressure, the ids); `write_vtu` streams every array to the file as it is.
         let points: Vec<[f64; 3]> = p.x.iter().map(lift).collect();
         let arrays: Vec<PointArray<'_>> = self
             .fields

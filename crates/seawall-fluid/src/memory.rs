@@ -1,10 +1,9 @@
 //! Memory estimate of a run, from the arrays kept per particle.
 //!
 //! Checked against the peak resident memory that `seawall bench --particles 400000
-//! --steps 3 --threads 1 [--dimension 3]` reports for the same scene as `seawall check`
-//! (2026-12-18, after the frame writer stopped copying the arrays it builds): 2D,
-//! 399 618 particles: estimate 241.6 MiB, measured 248.3 MiB (-3 %); 3D, 400 554
-//! particles: estimate 298.6 MiB, measured 325.1 MiB (-8 %).
+//! --steps 3 --threads 1 [--dimension 3]` reports (2026-12-18, after frames were streamed
+//! to disk): 2D, 399 618 fluid and 10 738 boundary particles: estimate 124.5 MiB, measured
+//! 130.7 MiB (-5 %); 3D, 400 554 and 174 928: estimate 168.0 MiB, measured 167.0 MiB (+1 %).
 
 use crate::{FluidParams, IntegratorKind};
 
@@ -16,10 +15,9 @@ pub const BASELINE_BYTES: usize = 8 << 20;
 /// velocities (`16 D`), the particle fields and their copy kept as the last good state
 /// (`16 D + 20` each), the rates (`16 D + 32`), the predicted velocity and density
 /// (`8 D + 8`), the sort's order, cell keys and gather buffer (`8 D + 8`), the
-/// predictor-corrector's saved positions (`8 D`), and the buffers of a frame being
-/// written (361, fitted to the measured peaks: points, velocity and pressure padded to 3D
-/// and moved into vtkio's document, the density it copies, the cells, their base64 text
-/// and the XML document). With a per-particle alpha (Balsara switch or variable alpha)
+/// predictor-corrector's saved positions (`8 D`), and the arrays a frame builds to write
+/// (56: points and velocity padded to 3D, the pressure; the rest is streamed from the
+/// particles). With a per-particle alpha (Balsara switch or variable alpha)
 /// the switch state and the pair alpha add 24; with variable alpha, alpha itself, its last
 /// good copy and its predicted value 24 more. (Measured on the 2D dam break at dp =
 /// 0.2 mm, 163 306 particles, 5 steps, before the frame change: both switches on raise the
@@ -37,7 +35,7 @@ pub fn bytes_per_particle<const D: usize>(params: &FluidParams<D>) -> usize {
     } else {
         0
     };
-    let frame = 361;
+    let frame = 56;
     let switches = if params.per_particle_alpha() { 24 } else { 0 };
     let variable = if params.variable_alpha.is_some() {
         24
@@ -53,8 +51,8 @@ pub fn estimate<const D: usize>(params: &FluidParams<D>, fluid: usize, boundary:
     BASELINE_BYTES + bytes_per_particle(params) * fluid + bytes_per_boundary_particle(D) * boundary
 }
 
-/// Bytes held per boundary particle: position, mass, the sort's buffers, and the
-/// buffers of writing `walls.vtu` (about 100).
+/// Bytes held per boundary particle: position, mass, the sort's buffers, and the points
+/// of `walls.vtu` padded to 3D.
 pub fn bytes_per_boundary_particle(dim: usize) -> usize {
-    16 * dim + 116
+    16 * dim + 32
 }

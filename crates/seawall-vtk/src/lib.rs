@@ -6,7 +6,8 @@
 //! `.pvd` time collections of either up to date. Every file is written atomically
 //! (temporary file, fsync, rename), so a reader never sees a half-written file.
 //!
-//! `.vtu` and `.vtp` encoding (produced by `vtkio`): inline base64 `binary` data arrays, no
+//! `.vtu` and `.vtp` encoding (`.vtp` produced by `vtkio`, `.vtu` streamed by the `vtu` module in the
+//! same form): inline base64 `binary` data arrays, no
 //! compression, `byte_order="LittleEndian"`, `header_type="UInt64"`, file format version 1.0.
 //! Points are `Float64`, [`ArrayData::Scalars`]/[`ArrayData::Vectors3`] are `Float64`,
 //! [`ArrayData::Ints`] are `Int64`, so values round-trip bit for bit; `.vtp` connectivity
@@ -15,13 +16,12 @@
 use std::borrow::Cow;
 use std::ffi::OsString;
 use std::fs::{self, File};
-use std::io::{self, Write};
+use std::io::{self, BufWriter, Write};
 use std::path::{Path, PathBuf};
 
-use vtkio::model::{
-    Attribute, Attributes, ByteOrder, CellType, Cells, DataSet, PolyDataPiece,
-    UnstructuredGridPiece, Version, VertexNumbers,
-};
+use vtkio::model::{Attributes, ByteOrder, DataSet, PolyDataPiece, Version, VertexNumbers};
+
+mod vtu;
 
 /// Path of the temporary file used by [`write_atomic`]: `path` with ".tmp" appended.
 fn tmp_path(path: &Path) -> PathBuf {
@@ -36,10 +36,21 @@ fn tmp_path(path: &Path) -> PathBuf {
 /// temporary file is removed (best effort) and `path` is left untouched. On Unix the
 /// containing directory is also fsynced after the rename (best effort) so the rename is durable.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> io::Result<()> {
+    write_atomic_with(path, |w| w.write_all(bytes))
+}
+
+/// Atomically write what `fill` writes, as [`write_atomic`] does, through a buffered
+/// writer on the temporary file: a large document is streamed to disk, never held in
+/// memory whole.
+pub fn write_atomic_with(
+    path: &Path,
+    fill: impl FnOnce(&mut BufWriter<File>) -> io::Result<()>,
+) -> io::Result<()> {
     let tmp = tmp_path(path);
     let result = (|| {
-        let mut f = File::create(&tmp)?;
-        f.write_all(bytes)?;
+        let mut w = BufWriter::new(File::create(&tmp)?);
+        fill(&mut w)?;
+        let f = w.into_inner().map_err(io::IntoInnerError::into_error)?;
         f.sync_all()?;
         drop(f);
         fs::rename(&tmp, path)
@@ -62,8 +73,8 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> io::Result<()> {
     Ok(())
 }
 
-/// Data of one point array, borrowed or owned: owned data is moved into the document
-/// without a copy (a frame of 10^6 particles holds each array once, not twice).
+/// Data of one point array, borrowed or owned (a caller that builds an array hands it
+/// over; either way it is encoded where it lies, without a copy).
 #[derive(Clone, Debug)]
 pub enum ArrayData<'a> {
     /// One `f64` per point (written as `Float64`, 1 component).
@@ -103,10 +114,9 @@ fn invalid_input(msg: String) -> io::Error {
     io::Error::new(io::ErrorKind::InvalidInput, msg)
 }
 
-/// Encode the points and arrays as a `.vtu` document (see the crate docs for the encoding).
-fn encode_vtu(points: Cow<'_, [[f64; 3]]>, arrays: Vec<PointArray<'_>>) -> io::Result<Vec<u8>> {
-    let n = points.len();
-    // vtkio stores NumberOfPoints / NumberOfCells as u32 and panics beyond that.
+/// Check that every array has one tuple per point and a unique, non-empty name.
+fn check_vtu(n: usize, arrays: &[PointArray<'_>]) -> io::Result<()> {
+    // VTK readers take NumberOfPoints / NumberOfCells as 32-bit counts.
     if u32::try_from(n).is_err() {
         return Err(invalid_input(format!("too many points for a .vtu: {n}")));
     }
@@ -128,41 +138,12 @@ fn encode_vtu(points: Cow<'_, [[f64; 3]]>, arrays: Vec<PointArray<'_>>) -> io::R
             )));
         }
     }
-
-    let capacity = 64 + 8 * n * (3 + 2 * arrays.len()) * 4 / 3;
-    let mut point_attrs = Vec::with_capacity(arrays.len());
-    for a in arrays {
-        let attr = match a.data {
-            ArrayData::Scalars(v) => Attribute::scalars(a.name, 1).with_data(v.into_owned()),
-            ArrayData::Vectors3(v) => {
-                Attribute::vectors(a.name).with_data(v.into_owned().into_flattened())
-            }
-            ArrayData::Ints(v) => Attribute::scalars(a.name, 1).with_data(v.into_owned()),
-        };
-        point_attrs.push(attr);
-    }
-
-    let n64 = n as u64;
-    let piece = UnstructuredGridPiece {
-        points: points.into_owned().into_flattened().into(),
-        cells: Cells {
-            cell_verts: VertexNumbers::XML {
-                connectivity: (0..n64).collect(),
-                offsets: (1..=n64).collect(),
-            },
-            types: vec![CellType::Vertex; n],
-        },
-        data: Attributes {
-            point: point_attrs,
-            cell: Vec::new(),
-        },
-    };
-    encode_xml(DataSet::inline(piece), capacity)
+    Ok(())
 }
 
-/// Encode one inline data set as a VTK XML document (see the crate docs for the encoding),
-/// reserving `capacity` bytes up front.
-fn encode_xml(data: DataSet, capacity: usize) -> io::Result<Vec<u8>> {
+/// Write one inline data set to `w` as a VTK XML document (see the crate docs for the
+/// encoding).
+fn write_xml(data: DataSet, w: &mut impl Write) -> io::Result<()> {
     let vtk = vtkio::Vtk {
         version: Version::new_xml(1, 0),
         title: String::new(),
@@ -170,11 +151,9 @@ fn encode_xml(data: DataSet, capacity: usize) -> io::Result<Vec<u8>> {
         data,
         file_path: None,
     };
-    let mut bytes = Vec::with_capacity(capacity);
-    bytes.extend_from_slice(b"<?xml version=\"1.0\"?>\n");
-    vtk.write_xml(&mut bytes).map_err(io::Error::from)?;
-    bytes.push(b'\n');
-    Ok(bytes)
+    w.write_all(b"<?xml version=\"1.0\"?>\n")?;
+    vtk.write_xml(&mut *w).map_err(io::Error::from)?;
+    w.write_all(b"\n")
 }
 
 /// Write a .vtu (VTK XML UnstructuredGrid) holding the points as VTK_VERTEX cells,
@@ -182,14 +161,14 @@ fn encode_xml(data: DataSet, capacity: usize) -> io::Result<Vec<u8>> {
 ///
 /// Every array must have exactly one tuple per point and a unique, non-empty name;
 /// otherwise an [`io::ErrorKind::InvalidInput`] error is returned and nothing is written.
-/// Owned points and arrays are moved into the document, borrowed ones copied.
+/// The arrays are encoded from where they are and streamed to the file.
 pub fn write_vtu(
     path: &Path,
     points: Cow<'_, [[f64; 3]]>,
     arrays: Vec<PointArray<'_>>,
 ) -> io::Result<()> {
-    let bytes = encode_vtu(points, arrays)?;
-    write_atomic(path, &bytes)
+    check_vtu(points.len(), &arrays)?;
+    write_atomic_with(path, |w| vtu::write(w, &points, &arrays))
 }
 
 /// A body surface in world coordinates, written by [`write_vtp`] as VTK XML `PolyData`.
@@ -259,8 +238,8 @@ fn topology(
     }))
 }
 
-/// Encode the surface as a `.vtp` document (see the crate docs for the encoding).
-fn encode_vtp(surface: &Surface) -> io::Result<Vec<u8>> {
+/// The surface as a `.vtp` data set, checked (see the crate docs for the encoding).
+fn vtp_data_set(surface: &Surface) -> io::Result<DataSet> {
     let n = surface.points.len();
     // vtkio leaves out NumberOfPoints="0", and VTK's reader then rejects the piece.
     if n == 0 {
@@ -274,12 +253,6 @@ fn encode_vtp(surface: &Surface) -> io::Result<Vec<u8>> {
     }
     let lines = topology(&surface.lines, "line", 2, n)?;
     let polys = topology(&surface.polygons, "polygon", 3, n)?;
-    let num_indices: usize = surface
-        .lines
-        .iter()
-        .chain(&surface.polygons)
-        .map(Vec::len)
-        .sum();
     let piece = PolyDataPiece {
         points: surface.points.as_flattened().to_vec().into(),
         verts: None,
@@ -288,10 +261,7 @@ fn encode_vtp(surface: &Surface) -> io::Result<Vec<u8>> {
         strips: None,
         data: Attributes::new(),
     };
-    encode_xml(
-        DataSet::inline(piece),
-        1024 + (24 * n + 16 * num_indices) * 4 / 3,
-    )
+    Ok(DataSet::inline(piece))
 }
 
 /// Write a .vtp (VTK XML PolyData) holding a body [`Surface`], atomically.
@@ -301,8 +271,8 @@ fn encode_vtp(surface: &Surface) -> io::Result<Vec<u8>> {
 /// the number of points; otherwise an [`io::ErrorKind::InvalidInput`] error is returned and
 /// nothing is written. A failed write names `path` in its error, as [`write_atomic`] does.
 pub fn write_vtp(path: &Path, surface: &Surface) -> io::Result<()> {
-    let bytes = encode_vtp(surface)?;
-    write_atomic(path, &bytes)
+    let data = vtp_data_set(surface)?;
+    write_atomic_with(path, |w| write_xml(data, w))
 }
 
 /// A ParaView .pvd time collection, written by hand (not via vtkio), rewritten atomically
@@ -412,7 +382,7 @@ impl PvdCollection {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use vtkio::model::IOBuffer;
+    use vtkio::model::{Attribute, CellType, IOBuffer, UnstructuredGridPiece};
 
     fn read_piece(path: &Path) -> UnstructuredGridPiece {
         let vtk = vtkio::Vtk::import(path).expect("vtkio reads the .vtu back");
@@ -500,6 +470,43 @@ mod tests {
         assert_eq!(v.data, IOBuffer::F64(velocity.as_flattened().to_vec()));
         let i = array(&piece, "id");
         assert_eq!(i.data, IOBuffer::I64(ids.to_vec()));
+    }
+
+    /// Arrays many times the encoder's piece (8 kB), whose lengths are not multiples of
+    /// three bytes (base64's group), come back bit for bit.
+    #[test]
+    fn large_vtu_round_trips_through_vtkio() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("large.vtu");
+        let n = 5003;
+        let points: Vec<[f64; 3]> = (0..n)
+            .map(|i| [i as f64 * 0.1, (i as f64).sin(), -1.0 / (1.0 + i as f64)])
+            .collect();
+        let pressure: Vec<f64> = (0..n).map(|i| (i as f64).sqrt() * 1e3).collect();
+        let ids: Vec<i64> = (0..n as i64).map(|i| i * 7 - 9).collect();
+        write_vtu(
+            &path,
+            Cow::Borrowed(&points),
+            vec![
+                PointArray {
+                    name: "pressure",
+                    data: ArrayData::Scalars(Cow::Borrowed(&pressure)),
+                },
+                PointArray {
+                    name: "id",
+                    data: ArrayData::Ints(Cow::Borrowed(&ids)),
+                },
+            ],
+        )
+        .unwrap();
+        let piece = read_piece(&path);
+        assert_eq!(piece.points, IOBuffer::F64(points.as_flattened().to_vec()));
+        assert_eq!(array(&piece, "pressure").data, IOBuffer::F64(pressure));
+        assert_eq!(array(&piece, "id").data, IOBuffer::I64(ids));
+        let (conn, offs) = piece.cells.cell_verts.clone().into_xml();
+        assert_eq!(conn, (0..n as u64).collect::<Vec<_>>());
+        assert_eq!(offs, (1..=n as u64).collect::<Vec<_>>());
+        assert_eq!(piece.cells.types.len(), n);
     }
 
     #[test]

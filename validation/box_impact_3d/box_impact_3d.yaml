@@ -77,7 +77,7 @@ relaxation:
   gates:
     - type: mesh
       vertices: [[0.4, 0.0, 0.0], [0.4, 0.61, 0.0], [0.4, 0.61, 0.75], [0.4, 0.0, 0.75]]
-      triangles: [[0, 1, 2], [0, 2, 3]]
+      triangles: [[0, 2, 1], [0, 3, 2]]   # normals (b - a) x (c - a) towards the column (-x)
 
 # The streamwise fluid force on the column, every 2 ms (the digitized record is about 5 ms
 # apart at the peak).

@@ -96,7 +96,7 @@ pub fn write_metrics(
 /// entered a body, with the verdict, and where the metrics are.
 pub fn print_verdict(out: &Path, escaped: usize, passed: bool) {
     println!(
-        "  {escaped} particles crossed a wall or entered a body: {}",
+        "  {escaped} particles crossed a wall or entered a body; all targets: {}",
         if passed { "PASSED" } else { "FAILED" }
     );
     println!("  wrote {}", out.join("metrics.json").display());

@@ -28,7 +28,8 @@
 use std::collections::HashSet;
 
 use rayon::prelude::*;
-use seawall_fluid::eos::tait_density;
+use seawall_fluid::eos::{tait_density, tait_sound_speed};
+use seawall_fluid::equations::{artificial_viscosity, momentum_factor, signal_velocity};
 use seawall_fluid::grid::CellGrid;
 use seawall_fluid::kernel::{CubicSpline, Gaussian, Kernel, WendlandC2};
 use seawall_fluid::{FluidParams, FluidView, KernelKind, Vector};
@@ -40,12 +41,19 @@ use crate::WallSpec;
 pub struct WallParticles<const D: usize> {
     /// Positions, sorted by cell.
     pub x: Vec<Vector<D>>,
+    /// Unit normals of the wall surface nearest each particle, pointing to the fluid.
+    n: Vec<Vector<D>>,
     /// Velocities and accelerations (of a moving body's particles, in the order of `x`);
     /// empty for particles at rest.
     v: Vec<Vector<D>>,
     a: Vec<Vector<D>>,
-    /// `P_w / rho_w^2` of the last evaluation.
+    /// `P_w / rho_w^2`, density and sound speed of the last evaluation.
     p_rho2: Vec<f64>,
+    rho: Vec<f64>,
+    c: Vec<f64>,
+    /// The artificial viscosity between fluid and wall particles (`alpha`, `beta`), `None`
+    /// without it.
+    viscosity: Option<(f64, f64)>,
     grid: CellGrid<D>,
     /// Mass of a wall particle (the fluid's) [kg].
     mass: f64,
@@ -61,15 +69,28 @@ pub struct WallParticles<const D: usize> {
 }
 
 impl<const D: usize> WallParticles<D> {
-    /// Wall particles at `x`, each of the fluid's particle mass `mass`, for the fluid of
-    /// `fluid` (its kernel, `h`, EOS and gravity).
-    pub fn new(x: Vec<Vector<D>>, mass: f64, fluid: &FluidParams<D>) -> Self {
+    /// Wall particles at `x` with the surface normals `n` (towards the fluid), each of the
+    /// fluid's particle mass `mass`, for the fluid of `fluid` (its kernel, `h`, EOS,
+    /// gravity, and with `viscosity` its artificial viscosity `alpha` and `beta`).
+    pub fn new(
+        x: Vec<Vector<D>>,
+        n: Vec<Vector<D>>,
+        mass: f64,
+        fluid: &FluidParams<D>,
+        viscosity: bool,
+    ) -> Self {
         let support = fluid.kernel.support_factor() * fluid.h;
         let (grid, order) = CellGrid::build(&x, support);
         let x: Vec<_> = order.iter().map(|&o| x[o as usize]).collect();
+        let n: Vec<_> = order.iter().map(|&o| n[o as usize]).collect();
+        let viscosity = viscosity.then_some((fluid.alpha, fluid.beta));
         Self {
             p_rho2: vec![0.0; x.len()],
+            rho: vec![fluid.rho0; x.len()],
+            c: vec![fluid.c0; x.len()],
+            viscosity,
             x,
+            n,
             v: Vec::new(),
             a: Vec::new(),
             grid,
@@ -85,12 +106,17 @@ impl<const D: usize> WallParticles<D> {
         }
     }
 
-    /// Move the particles to `x` with velocities `v` and accelerations `a` (a moving
-    /// body's), sorting them by cell again.
-    pub fn move_to(&mut self, x: &[Vector<D>], v: &[Vector<D>], a: &[Vector<D>]) {
+    /// Move the particles to `x` with normals `n`, velocities `v` and accelerations `a` (a
+    /// moving body's), sorting them by cell again.
+    pub fn move_to(&mut self, x: &[Vector<D>], n: &[Vector<D>], v: &[Vector<D>], a: &[Vector<D>]) {
         let (grid, order) = CellGrid::build(x, self.support);
         self.grid = grid;
-        for (to, from) in [(&mut self.x, x), (&mut self.v, v), (&mut self.a, a)] {
+        for (to, from) in [
+            (&mut self.x, x),
+            (&mut self.n, n),
+            (&mut self.v, v),
+            (&mut self.a, a),
+        ] {
             to.clear();
             to.extend(order.iter().map(|&o| from[o as usize]));
         }
@@ -153,22 +179,28 @@ impl<const D: usize> WallParticles<D> {
         let (wx, wa) = (&self.x, &self.a);
         self.p_rho2
             .par_iter_mut()
+            .zip(self.rho.par_iter_mut())
+            .zip(self.c.par_iter_mut())
             .with_min_len(256)
             .enumerate()
-            .for_each(|(w, out)| {
+            .for_each(|(w, ((out, rho_w), c_w))| {
                 // AHA2012 eq. 27: the wall's own acceleration a_w enters as g - a_w.
                 let g_w = if wa.is_empty() { g } else { g - wa[w] };
                 let p = adami_wall_pressure(&k, s2, &wx[w], &g_w, fluid);
                 let rho = tait_density(p, rho0, c0, gamma);
                 *out = p / (rho * rho);
+                *rho_w = rho;
+                *c_w = tait_sound_speed(rho, rho0, c0, gamma);
             });
-        let (wx, wv, wp, m, grid) = (&self.x, &self.v, &self.p_rho2, self.mass, &self.grid);
+        let (wx, wn, wv, m, grid) = (&self.x, &self.n, &self.v, self.mass, &self.grid);
+        let (wp, wrho, wc, viscosity) = (&self.p_rho2, &self.rho, &self.c, self.viscosity);
         acc.par_iter_mut()
             .zip(drho.par_iter_mut())
             .with_min_len(256)
             .enumerate()
             .for_each(|(a, (acc_a, drho_a))| {
-                let (xa, va, pa) = (fluid.x[a], fluid.v[a], fluid.p_rho2[a]);
+                let (xa, va, pa, rho_a) = (fluid.x[a], fluid.v[a], fluid.p_rho2[a], fluid.rho[a]);
+                let c_a = tait_sound_speed(rho_a, rho0, c0, gamma);
                 let mut f = Vector::<D>::zeros();
                 let mut d = 0.0;
                 grid.for_each_range(&xa, |range| {
@@ -176,10 +208,20 @@ impl<const D: usize> WallParticles<D> {
                         let r = xa - wx[w];
                         let r2 = r.norm_squared();
                         if r2 < s2 {
+                            let dist = r2.sqrt();
                             // grad_a W_aw = r_aw (1/r) dW/dr
-                            let grad = r * k.dw_r(r2.sqrt());
-                            f -= grad * (m * (pa + wp[w]));
+                            let grad = r * k.dw_r(dist);
                             let v_aw = if wv.is_empty() { va } else { va - wv[w] };
+                            let pi = match viscosity {
+                                Some((alpha, beta)) => {
+                                    let vr = mirrored_ghost_vr(&v_aw, &wn[w], &r);
+                                    let v_sig = signal_velocity(c_a, wc[w], vr / dist, beta);
+                                    let inv_rho_bar = 2.0 / (rho_a + wrho[w]);
+                                    artificial_viscosity(vr / dist, v_sig, inv_rho_bar, alpha)
+                                }
+                                None => 0.0,
+                            };
+                            f -= grad * (m * momentum_factor(pa, wp[w], pi));
                             d += m * v_aw.dot(&grad);
                         }
                     }
@@ -188,6 +230,16 @@ impl<const D: usize> WallParticles<D> {
                 *drho_a += d;
             });
     }
+}
+
+/// `v_ab . r_ab` of a fluid particle and the free-slip mirror image of its velocity across
+/// the wall (Colagrossi & Landrini 2003): the ghost keeps the tangential velocity relative to
+/// the wall and reverses the normal one, so `v_ab = 2 (v_aw . n) n` for the velocity `v_aw`
+/// relative to the wall and its unit normal `n`. A particle sliding along the wall has no
+/// viscous interaction with it; one approaching it is damped by eqs (29)-(31).
+#[inline]
+pub fn mirrored_ghost_vr<const D: usize>(v_aw: &Vector<D>, n: &Vector<D>, r_aw: &Vector<D>) -> f64 {
+    2.0 * v_aw.dot(n) * n.dot(r_aw)
 }
 
 /// The pressure AHA2012 eq. (27) gives a wall particle at `xw` from the fluid around it,
@@ -644,7 +696,8 @@ mod tests {
             points: vec![[0.0, 0.0], [0.4, 0.0]],
         };
         let pts = fill::<2>(&[floor], dp, 2.0 * fluid.h).unwrap();
-        let mut walls = WallParticles::new(pts, mass[0], &fluid);
+        let up = vec![Vector::<2>::new(0.0, 1.0); pts.len()];
+        let mut walls = WallParticles::new(pts, up, mass[0], &fluid, false);
         let mut acc = vec![Vector::<2>::zeros(); x.len()];
         let mut drho = vec![0.0; x.len()];
         walls.add_rates(&view, &mut acc, &mut drho);
@@ -677,5 +730,61 @@ mod tests {
                 acc[a]
             );
         }
+    }
+
+    /// The accelerations of a block of fluid (10 x 3 particles at rest density, zero
+    /// pressure) moving with velocity `v` just above a floor, from the floor's wall
+    /// particles with and without the wall viscosity.
+    fn floor_accelerations(v: Vector<2>) -> (Vec<Vector<2>>, Vec<Vector<2>>) {
+        let fluid = water2();
+        let dp = fluid.dp;
+        let x: Vec<_> = (0..30)
+            .map(|k| Vector::<2>::new((0.15 + (k % 10) as f64) * dp, (0.5 + (k / 10) as f64) * dp))
+            .collect();
+        let (grid, order) = CellGrid::build(&x, 2.0 * fluid.h);
+        let x: Vec<_> = order.iter().map(|&o| x[o as usize]).collect();
+        let (rho, p_rho2) = (vec![fluid.rho0; x.len()], vec![0.0; x.len()]);
+        let vs = vec![v; x.len()];
+        let mass = vec![fluid.rho0 * dp * dp; x.len()];
+        let view = FluidView {
+            x: &x,
+            v: &vs,
+            rho: &rho,
+            p_rho2: &p_rho2,
+            mass: &mass,
+            grid: &grid,
+        };
+        let floor = WallSpec::Polyline {
+            points: vec![[-0.1, 0.0], [0.2, 0.0]],
+        };
+        let pts = fill::<2>(&[floor], dp, 2.0 * fluid.h).unwrap();
+        let up = vec![Vector::<2>::new(0.0, 1.0); pts.len()];
+        let mut out = [false, true].map(|viscosity| {
+            let mut walls = WallParticles::new(pts.clone(), up.clone(), mass[0], &fluid, viscosity);
+            let mut acc = vec![Vector::<2>::zeros(); x.len()];
+            walls.add_rates(&view, &mut acc, &mut vec![0.0; x.len()]);
+            acc
+        });
+        let with = std::mem::take(&mut out[1]);
+        (std::mem::take(&mut out[0]), with)
+    }
+
+    /// The mirrored ghost's viscosity: none for a slide along the wall, a push away from it
+    /// for an approach.
+    #[test]
+    fn the_wall_viscosity_damps_an_approach_and_not_a_slide() {
+        let (without, with) = floor_accelerations(Vector::<2>::new(2.0, 0.0));
+        assert_eq!(without, with);
+        let (without, with) = floor_accelerations(Vector::<2>::new(0.0, -2.0));
+        let mut pushed = 0;
+        for (a, b) in without.iter().zip(&with) {
+            if b != a {
+                // Several times the hydrostatic push of the floor's extrapolated pressure.
+                assert!(b[1] > 2.0 * a[1] && a[1] > 0.0, "{b:?} against {a:?}");
+                pushed += 1;
+            }
+        }
+        // The two rows within the support of the floor's wall particles.
+        assert_eq!(pushed, 20);
     }
 }

@@ -87,6 +87,8 @@ where
     /// in the body frame.
     wall_particles: Option<WallParticles<D>>,
     wall_local: Vec<Vector3<f64>>,
+    /// Their surface normals (towards the fluid) in the body's frame.
+    wall_normal_local: Vec<Vector3<f64>>,
 }
 
 impl<const D: usize> Body<D>
@@ -227,6 +229,7 @@ where
             radius,
             wall_particles: None,
             wall_local: Vec::new(),
+            wall_normal_local: Vec::new(),
         })
     }
 
@@ -296,6 +299,7 @@ where
         lattice: &Lattice<D>,
         fluid: &FluidParams<D>,
         mass: f64,
+        viscosity: bool,
     ) {
         let depth = fluid.kernel.support_factor() * fluid.h;
         let pts = self.points();
@@ -308,14 +312,18 @@ where
             std::array::from_fn(|d| lattice.index(lo[d], d) - 1),
             std::array::from_fn(|d| lattice.index(hi[d], d) + 1),
         );
-        let mut inside = Vec::new();
+        let (mut inside, mut normals_local) = (Vec::new(), Vec::new());
         for_each_index(&i0, &i1, |idx| {
             let p = lattice.point(&idx);
             let local = self.to_local(&p);
-            if <Dim<D> as BodyDim<D>>::contains(&self.solid, &local)
-                && <Dim<D> as WallDim<D>>::project(&self.surface, &local).0 < depth
-            {
+            if !<Dim<D> as BodyDim<D>>::contains(&self.solid, &local) {
+                return;
+            }
+            let (dist, q) = <Dim<D> as WallDim<D>>::project(&self.surface, &local);
+            if dist < depth {
                 inside.push(p);
+                // The surface normal towards the fluid, in the body's frame.
+                normals_local.push(lift(&((q - local) / dist)));
             }
         });
         let st = &self.rigid.state;
@@ -324,7 +332,12 @@ where
             .iter()
             .map(|p| to_body * (lift(p) - st.com))
             .collect();
-        self.wall_particles = Some(WallParticles::new(inside, mass, fluid));
+        let normals = normals_local
+            .iter()
+            .map(|n| drop::<D>(&(st.rotation * n)))
+            .collect();
+        self.wall_normal_local = normals_local;
+        self.wall_particles = Some(WallParticles::new(inside, normals, mass, fluid, viscosity));
     }
 
     /// Move the wall particles of a body that moves with it: positions, velocities and
@@ -342,14 +355,16 @@ where
         let st = &self.rigid.state;
         let (w, (acc, _)) = (self.rigid.angular_velocity(), self.rigid.rates());
         let n = self.wall_local.len();
-        let (mut x, mut v, mut a) = (
+        let (mut x, mut normals, mut v, mut a) = (
+            Vec::with_capacity(n),
             Vec::with_capacity(n),
             Vec::with_capacity(n),
             Vec::with_capacity(n),
         );
-        for local in &self.wall_local {
+        for (local, normal) in self.wall_local.iter().zip(&self.wall_normal_local) {
             let r = st.rotation * local;
             x.push(drop::<D>(&(st.com + r)));
+            normals.push(drop::<D>(&(st.rotation * normal)));
             if held {
                 v.push(Vector::<D>::zeros());
                 a.push(Vector::<D>::zeros());
@@ -358,7 +373,7 @@ where
                 a.push(drop::<D>(&(acc + w.cross(&w.cross(&r)))));
             }
         }
-        wp.move_to(&x, &v, &a);
+        wp.move_to(&x, &normals, &v, &a);
     }
 
     /// Whether the world point `p` is inside the body or closer than `gap` to its surface.
@@ -442,7 +457,7 @@ where
             let mut body =
                 Body::new(spec, ds, fluid_mass, gravity).map_err(|e| format!("{name}: {e}"))?;
             if let Some(lattice) = walls.lattice() {
-                body.fill_with_wall_particles(lattice, fluid, fluid_mass);
+                body.fill_with_wall_particles(lattice, fluid, fluid_mass, params.wall_viscosity);
             }
             let points = body.points();
             // A body may start against a wall it cannot move towards (a box sliding down
@@ -783,6 +798,7 @@ mod tests {
             spacing_ratio: 2.0,
             k: 2.0,
             stop_on_penetration: true,
+            wall_viscosity: true,
         }
     }
 

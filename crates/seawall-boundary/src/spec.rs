@@ -52,6 +52,10 @@ pub struct BoundaryParams {
     pub k: f64,
     /// Whether a fluid particle beyond a wall or inside a body stops the run.
     pub stop_on_penetration: bool,
+    /// With the Adami et al. walls: the artificial viscosity between fluid and wall
+    /// particles, with the wall particle's velocity the free-slip mirror image of the
+    /// fluid particle's (see [`crate::adami::mirrored_ghost_vr`]).
+    pub wall_viscosity: bool,
 }
 
 /// The shape of a rigid body in its own frame (the frame's origin is the point the case's

@@ -11,6 +11,23 @@ use crate::repulsive::{BoundaryParticles, monaghan_kos_acceleration};
 use crate::shapes::{Dim, WallDim};
 use crate::{BoundaryMethod, BoundaryParams, WallSpec};
 
+/// The unit vector from `p` (a point in a wall's solid) to the nearest point of any of the
+/// wall surfaces `shapes`: the surface normal there, towards the fluid.
+fn nearest_normal<const D: usize>(
+    shapes: &[<Dim<D> as WallDim<D>>::Shape],
+    p: &Vector<D>,
+) -> Vector<D>
+where
+    Dim<D>: WallDim<D>,
+{
+    let (dist, q) = shapes
+        .iter()
+        .map(|s| <Dim<D> as WallDim<D>>::project(s, p))
+        .min_by(|a, b| a.0.total_cmp(&b.0))
+        .expect("a wall particle lies behind some wall");
+    (q - p) / dist
+}
+
 /// The walls of a scene in `D` dimensions.
 pub struct Walls<const D: usize>
 where
@@ -61,14 +78,6 @@ where
             }),
             BoundaryMethod::MonaghanKajtar | BoundaryMethod::MonaghanKos => None,
         };
-        let wall_particles = match &lattice {
-            Some(lattice) => {
-                let depth = fluid.kernel.support_factor() * h;
-                let points = solid_lattice::<D>(specs, lattice, depth)?;
-                Some(WallParticles::new(points, mass, fluid))
-            }
-            None => None,
-        };
         let mut shapes = Vec::with_capacity(specs.len());
         let mut points = Vec::new();
         let mut seen = HashSet::new();
@@ -85,6 +94,21 @@ where
             shapes.push(shape);
         }
         let particles = BoundaryParticles::new(points, mass, h, params.k, params.spacing_ratio);
+        let wall_particles = match &lattice {
+            Some(lattice) => {
+                let depth = fluid.kernel.support_factor() * h;
+                let points = solid_lattice::<D>(specs, lattice, depth)?;
+                let normals = points.iter().map(|p| nearest_normal(&shapes, p)).collect();
+                Some(WallParticles::new(
+                    points,
+                    normals,
+                    mass,
+                    fluid,
+                    params.wall_viscosity,
+                ))
+            }
+            None => None,
+        };
         Ok(Self {
             specs: specs.to_vec(),
             shapes,
@@ -268,6 +292,7 @@ mod tests {
             spacing_ratio: 2.0,
             k: 1.0,
             stop_on_penetration: true,
+            wall_viscosity: true,
         }
     }
 
@@ -358,6 +383,7 @@ mod tests {
             spacing_ratio: 2.0,
             k: 1.0,
             stop_on_penetration: true,
+            wall_viscosity: true,
         };
         let (dp, h) = (0.02, 0.026);
         let mut w =

@@ -124,6 +124,13 @@ pub const STOP_ON_PENETRATION: bool = true;
 /// `boundary.method`: Monaghan & Kajtar (2009) repulsive boundary particles (design.md).
 pub const BOUNDARY_METHOD: BoundaryMethod = BoundaryMethod::MonaghanKajtar;
 
+/// `boundary.wall_viscosity` (Adami et al. walls): on. The artificial viscosity of eqs
+/// (29)-(31) acts between fluid and wall particles as between fluid particles, with the wall
+/// particle's velocity the free-slip mirror image of the fluid particle's, the treatment of
+/// mirrored ghost particles (Colagrossi & Landrini 2003): an approach to the wall is damped
+/// as one to another fluid particle, a slide along it not at all.
+pub const WALL_VISCOSITY: bool = true;
+
 /// `boundary.spacing_ratio`: 2 boundary particles per fluid spacing, as in Monaghan & Kajtar
 /// (2009), whose boundary particles are spaced more finely than the fluid so that the wall
 /// force varies little along the wall.

@@ -343,6 +343,8 @@ pub(crate) struct Settings {
     pub density_band: f64,
     pub stop_on_penetration: bool,
     pub spacing_ratio: f64,
+    /// With `adami` walls: the artificial viscosity between fluid and wall particles.
+    pub wall_viscosity: bool,
     /// Boundary force model.
     pub boundary_method: seawall_boundary::BoundaryMethod,
     /// `None` for `auto`.
@@ -879,9 +881,9 @@ pub(crate) fn resolve(spec: &CaseSpec, root: &Node, file: &str) -> R<Settings> {
 
     // boundary
     let bdc = top.key("boundary");
-    let (method, ratio, k) = match &spec.boundary {
-        Some(b) => (b.method, b.spacing_ratio, b.k),
-        None => (None, None, None),
+    let (method, ratio, k, wall_viscosity) = match &spec.boundary {
+        Some(b) => (b.method, b.spacing_ratio, b.k, b.wall_viscosity),
+        None => (None, None, None, None),
     };
     let method = or_default(
         df,
@@ -908,6 +910,22 @@ pub(crate) fn resolve(spec: &CaseSpec, root: &Node, file: &str) -> R<Settings> {
              they would be left out of the density: use `density: continuity`",
         ));
     }
+    let wall_viscosity = if method == seawall_boundary::BoundaryMethod::Adami {
+        or_default(
+            df,
+            "boundary.wall_viscosity",
+            wall_viscosity,
+            defaults::WALL_VISCOSITY,
+            |b| b.to_string(),
+        )
+    } else if wall_viscosity.is_some() {
+        return Err(bdc.key("wall_viscosity").err(
+            "`wall_viscosity` acts between fluid and `adami` wall particles: leave it out with \
+             the repulsive methods, or use `method: adami`",
+        ));
+    } else {
+        false
+    };
     let spacing_ratio = or_default(
         df,
         "boundary.spacing_ratio",
@@ -1142,6 +1160,7 @@ pub(crate) fn resolve(spec: &CaseSpec, root: &Node, file: &str) -> R<Settings> {
         density_band,
         stop_on_penetration,
         spacing_ratio,
+        wall_viscosity,
         boundary_method: method,
         k,
         walls,

@@ -399,6 +399,7 @@ pub(crate) fn build<const D: usize>(
             spacing_ratio: s.spacing_ratio,
             k,
             stop_on_penetration: s.stop_on_penetration,
+            wall_viscosity: s.wall_viscosity,
         },
         end_time: s.end,
         output_interval: s.output_interval,

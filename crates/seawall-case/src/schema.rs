@@ -300,6 +300,8 @@ pub struct BoundarySpec {
     pub spacing_ratio: Option<f64>,
     /// Force scale `K` \[m^2/s^2\], or `auto`.
     pub k: Option<BoundaryK>,
+    /// With `adami` walls: the artificial viscosity between fluid and wall particles.
+    pub wall_viscosity: Option<bool>,
 }
 
 /// `boundary.method:`

@@ -1366,3 +1366,30 @@ fn the_viscosity_switches_and_the_artificial_stress_take_their_defaults() {
         assert!(echoed.contains(&key), "{key} not echoed: {echoed:?}");
     }
 }
+
+#[test]
+fn wall_viscosity_is_on_with_adami_walls_and_refused_without_them() {
+    let case = parse_str(MINI, "t.yaml", &ov(&["boundary.method=adami"])).unwrap();
+    let s = case.build::<2>().unwrap();
+    assert!(s.boundary.wall_viscosity);
+    assert_eq!(
+        default_of(&s.defaults_applied, "boundary.wall_viscosity"),
+        Some("true")
+    );
+    let off = ["boundary.method=adami", "boundary.wall_viscosity=false"];
+    let s = parse_str(MINI, "t.yaml", &ov(&off))
+        .unwrap()
+        .build::<2>()
+        .unwrap();
+    assert!(!s.boundary.wall_viscosity);
+    let s = parse_str(MINI, "t.yaml", &[])
+        .unwrap()
+        .build::<2>()
+        .unwrap();
+    assert!(!s.boundary.wall_viscosity);
+    let e = err(MINI, &["boundary.wall_viscosity=true"]);
+    assert!(
+        e.contains("boundary.wall_viscosity") && e.contains("adami"),
+        "{e}"
+    );
+}

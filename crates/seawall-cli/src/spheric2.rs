@@ -5,6 +5,7 @@
 use std::path::Path;
 use std::time::SystemTime;
 
+use seawall_boundary::BoundaryMethod;
 use serde_json::json;
 
 use crate::bench::peak_resident_bytes;
@@ -374,8 +375,12 @@ pub fn validate(
     let a = Analysis::new(out, scene.params.dp, scene.end_time.min(WINDOW_END))?;
     a.charts(out)?;
     let passed = a.targets_met() && report.escaped_particles == 0;
-    let estimate =
-        seawall_fluid::memory::estimate(&scene.params, report.particles, report.boundary_particles);
+    let estimate = seawall_fluid::memory::estimate(
+        &scene.params,
+        report.particles,
+        report.boundary_particles,
+        scene.boundary.method == BoundaryMethod::Adami,
+    );
     let peak_rss = peak_resident_bytes();
     let mut metrics = a.metrics(passed);
     metrics["dp_m"] = json!(scene.params.dp);

@@ -45,14 +45,34 @@ pub fn bytes_per_particle<const D: usize>(params: &FluidParams<D>) -> usize {
     scene + 2 * particles + rates + predicted + sort + saved + frame + switches + variable
 }
 
-/// The estimated peak resident memory of a run with `params`, `fluid` and `boundary`
-/// particles.
-pub fn estimate<const D: usize>(params: &FluidParams<D>, fluid: usize, boundary: usize) -> usize {
-    BASELINE_BYTES + bytes_per_particle(params) * fluid + bytes_per_boundary_particle(D) * boundary
+/// The estimated peak resident memory of a run with `params`, `fluid` particles and
+/// `boundary` boundary particles, or wall particles where `filled` (the Adami et al.
+/// walls).
+pub fn estimate<const D: usize>(
+    params: &FluidParams<D>,
+    fluid: usize,
+    boundary: usize,
+    filled: bool,
+) -> usize {
+    BASELINE_BYTES
+        + bytes_per_particle(params) * fluid
+        + bytes_per_boundary_particle(D, filled) * boundary
 }
 
 /// Bytes held per boundary particle: position, mass, the sort's buffers, and the points
-/// of `walls.vtu` padded to 3D.
-pub fn bytes_per_boundary_particle(dim: usize) -> usize {
-    16 * dim + 32
+/// of `walls.vtu` padded to 3D (`16 D + 32`). A wall particle filling the solid (`filled`)
+/// also keeps its surface normal, pressure, density and sound speed (`8 D + 24`), and the
+/// walls keep about as many boundary particles on their surfaces for display, so it counts
+/// twice the first figure besides. (SPHERIC Test 2 at dp = 0.05 m, 5 280 fluid particles,
+/// `seawall validate spheric2 --quick --set time.end=0.05 --set output.interval=0.05 --set
+/// diagnostics.interval=0.05`, 2026-12-18: Monaghan & Kos walls, 15 130 boundary particles,
+/// estimate 11.1 MiB against a peak of 12.5 MiB; Adami walls, 16 332 wall particles, 13.3
+/// against 14.9 MiB.)
+pub fn bytes_per_boundary_particle(dim: usize, filled: bool) -> usize {
+    let surface = 16 * dim + 32;
+    if filled {
+        2 * surface + 8 * dim + 24
+    } else {
+        surface
+    }
 }

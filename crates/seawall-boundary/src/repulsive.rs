@@ -152,3 +152,40 @@ pub fn monaghan_kos_acceleration(y: f64, h: f64, c0: f64) -> f64 {
     let y = y.max(0.01 * h);
     0.01 * c0 * c0 * monaghan_kos_gamma(y / h) / y
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A straight row of Monaghan & Kajtar boundary particles (spacing dp/2, h = 1.3 dp, the
+    /// cases' settings) pushes a particle approaching it midway between two of its
+    /// particles with at most about 3.5 K/dp: the 1/r of each particle's force sums to a
+    /// bounded wall force there. A fluid particle against the wall is pushed in by a pressure P with an acceleration of order
+    /// P/(rho dp), so the row holds back a pressure of at most about 3.5 rho K (3.5 rho g H
+    /// with K = g H): an impact above it pushes particles through.
+    #[test]
+    fn a_kajtar_row_holds_back_a_bounded_pressure() {
+        let (dp, k) = (1.0, 1.0);
+        let (h, beta) = (1.3 * dp, 2.0);
+        let row: Vec<_> = (-40..=40)
+            .map(|i| Vector::<2>::new(i as f64 * dp / beta, 0.0))
+            .collect();
+        let push = |x: f64, y: f64| -> f64 {
+            let a = Vector::<2>::new(x, y);
+            row.iter()
+                .map(|b| monaghan_kajtar_force(&(a - b), h, k / beta, 1.0, 1.0)[1])
+                .sum()
+        };
+        let midway = dp / beta / 2.0;
+        let (max, at) = (1..2000)
+            .map(|i| {
+                let y = i as f64 * 1e-3 * dp;
+                (push(midway, y), y)
+            })
+            .fold((0.0, 0.0), |m, p| if p.0 > m.0 { p } else { m });
+        println!("largest push midway: {max:.3} K/dp at y = {at:.3} dp");
+        assert!(max > 3.0 && max < 4.0, "{max} K/dp at {at} dp");
+        // Above a boundary particle itself the push grows without bound as y -> 0.
+        assert!(push(0.0, 0.02 * dp) > 10.0 * max);
+    }
+}

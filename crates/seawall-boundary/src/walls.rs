@@ -204,6 +204,12 @@ where
         Self::outside(&tanks, &x[i]).map(|w| (i, w))
     }
 
+    /// Whether `p`, outside the tank `walls[w]`, left it over the top of its open side (a
+    /// splash over a wall) rather than through a wall.
+    pub fn over_the_top(&self, w: usize, p: &Vector<D>) -> bool {
+        matches!(&self.specs[w], WallSpec::Tank { max, open_top: true, .. } if p[D - 1] > max[D - 1])
+    }
+
     /// The index of the first tank whose box does not hold `p`.
     fn outside(tanks: &[(usize, Vec<f64>, Vec<f64>)], p: &Vector<D>) -> Option<usize> {
         tanks
@@ -334,6 +340,29 @@ mod tests {
         // The floor's first row at y = -0.05; the far wall's at x = 1.05, 0.02 past its face.
         let points = [at(0.5, -0.04), at(0.5, -0.06), at(1.04, 0.5), at(1.06, 0.5)];
         assert_eq!(w.escaped(&points), vec![1, 3]);
+    }
+
+    /// A particle out past an open tank's end wall above its top went over the wall (a
+    /// splash); below the top, or out of a closed tank, it went through one.
+    #[test]
+    fn a_splash_over_an_open_top_is_told_from_a_leak() {
+        let at = |x: f64, y: f64| Vector::<2>::new(x, y);
+        for (open_top, over) in [(true, true), (false, false)] {
+            let tank = WallSpec::Tank {
+                min: vec![0.0, 0.0],
+                max: vec![1.0, 0.5],
+                open_top,
+            };
+            let w = Walls::<2>::new(
+                &[tank],
+                &params(),
+                &crate::test_fluid(0.1, 0.13, 10.0),
+                10.0,
+            )
+            .unwrap();
+            assert_eq!(w.over_the_top(0, &at(1.1, 0.6)), over);
+            assert!(!w.over_the_top(0, &at(1.1, 0.4)));
+        }
     }
 
     #[test]

@@ -85,24 +85,20 @@ impl FrameWriter {
         time: f64,
     ) -> io::Result<()> {
         let name = format!("frame_{:05}.vtu", self.count());
-        // Only what the particles do not hold is built (points and velocity padded to 3D,
-        // the pressure, the ids); `write_vtu` streams every array to the file as it is.
-        let points: Vec<[f64; 3]> = p.x.iter().map(lift).collect();
+        // Nothing is copied: the particles' arrays are streamed to the file, the 2D vectors
+        // padded to 3D, the pressures and ids computed, point by point as they are written.
+        let n = p.x.len();
+        let point = |i: usize| lift(&p.x[i]);
+        let velocity = |i: usize| lift(&p.v[i]);
+        let pressure = |i: usize| tait_pressure(p.rho[i], params.rho0, params.c0, params.gamma);
         let arrays: Vec<PointArray<'_>> = self
             .fields
             .iter()
             .map(|f| {
                 let data = match f {
-                    OutputField::Velocity => {
-                        ArrayData::Vectors3(Cow::Owned(p.v.iter().map(lift).collect()))
-                    }
+                    OutputField::Velocity => ArrayData::Vectors3Of(n, &velocity),
                     OutputField::Density => ArrayData::Scalars(Cow::Borrowed(&p.rho)),
-                    OutputField::Pressure => ArrayData::Scalars(Cow::Owned(
-                        p.rho
-                            .iter()
-                            .map(|&r| tait_pressure(r, params.rho0, params.c0, params.gamma))
-                            .collect(),
-                    )),
+                    OutputField::Pressure => ArrayData::ScalarsOf(n, &pressure),
                     OutputField::Mass => ArrayData::Scalars(Cow::Borrowed(&p.mass)),
                     OutputField::Id => {
                         ArrayData::Ints(Cow::Owned(p.id.iter().map(|&i| i as i64).collect()))
@@ -114,7 +110,11 @@ impl FrameWriter {
                 }
             })
             .collect();
-        write_vtu(&self.dir.join(&name), Cow::Owned(points), arrays)?;
+        write_vtu(
+            &self.dir.join(&name),
+            ArrayData::Vectors3Of(n, &point),
+            arrays,
+        )?;
         self.pvd.push(time, &name)
     }
 }
@@ -126,8 +126,12 @@ fn at(path: &Path) -> impl FnOnce(io::Error) -> io::Error + '_ {
 
 /// Write the boundary particles of the walls as `dir/walls.vtu`.
 pub fn write_walls<const D: usize>(dir: &Path, x: &[Vector<D>]) -> io::Result<()> {
-    let points: Vec<[f64; 3]> = x.iter().map(lift).collect();
-    write_vtu(&dir.join("walls.vtu"), Cow::Owned(points), Vec::new())
+    let point = |i: usize| lift(&x[i]);
+    write_vtu(
+        &dir.join("walls.vtu"),
+        ArrayData::Vectors3Of(x.len(), &point),
+        Vec::new(),
+    )
 }
 
 /// Write `value` as pretty JSON to `path`, atomically.

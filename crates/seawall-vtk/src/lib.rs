@@ -73,9 +73,10 @@ pub fn write_atomic_with(
     Ok(())
 }
 
-/// Data of one point array, borrowed or owned (a caller that builds an array hands it
-/// over; either way it is encoded where it lies, without a copy).
-#[derive(Clone, Debug)]
+/// Data of one point array: borrowed or owned values (encoded where they lie, without a
+/// copy), or a function of the point's index computed as the file is written (a 2D vector
+/// padded to 3D, a pressure from a density), so that the frame holds no array for it.
+#[derive(Clone)]
 pub enum ArrayData<'a> {
     /// One `f64` per point (written as `Float64`, 1 component).
     Scalars(Cow<'a, [f64]>),
@@ -83,6 +84,22 @@ pub enum ArrayData<'a> {
     Vectors3(Cow<'a, [[f64; 3]]>),
     /// One integer per point (written as `Int64`, 1 component).
     Ints(Cow<'a, [i64]>),
+    /// `len` values `f(i)`, written as [`ArrayData::Scalars`].
+    ScalarsOf(usize, &'a (dyn Fn(usize) -> f64 + Sync)),
+    /// `len` 3-vectors `f(i)`, written as [`ArrayData::Vectors3`].
+    Vectors3Of(usize, &'a (dyn Fn(usize) -> [f64; 3] + Sync)),
+}
+
+impl std::fmt::Debug for ArrayData<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ArrayData::Scalars(v) => f.debug_tuple("Scalars").field(v).finish(),
+            ArrayData::Vectors3(v) => f.debug_tuple("Vectors3").field(v).finish(),
+            ArrayData::Ints(v) => f.debug_tuple("Ints").field(v).finish(),
+            ArrayData::ScalarsOf(n, _) => write!(f, "ScalarsOf({n}, ..)"),
+            ArrayData::Vectors3Of(n, _) => write!(f, "Vectors3Of({n}, ..)"),
+        }
+    }
 }
 
 impl ArrayData<'_> {
@@ -92,7 +109,13 @@ impl ArrayData<'_> {
             ArrayData::Scalars(v) => v.len(),
             ArrayData::Vectors3(v) => v.len(),
             ArrayData::Ints(v) => v.len(),
+            ArrayData::ScalarsOf(n, _) | ArrayData::Vectors3Of(n, _) => *n,
         }
+    }
+
+    /// Whether it holds 3-vectors.
+    fn is_vectors(&self) -> bool {
+        matches!(self, ArrayData::Vectors3(_) | ArrayData::Vectors3Of(..))
     }
 
     /// Whether the array holds no tuples.
@@ -157,16 +180,21 @@ fn write_xml(data: DataSet, w: &mut impl Write) -> io::Result<()> {
 }
 
 /// Write a .vtu (VTK XML UnstructuredGrid) holding the points as VTK_VERTEX cells,
-/// with the given point arrays, atomically. Points are 3D (a 2D case passes z = 0).
+/// with the given point arrays, atomically. Points are 3-vectors ([`ArrayData::Vectors3`]
+/// or [`ArrayData::Vectors3Of`]; a 2D case passes z = 0).
 ///
-/// Every array must have exactly one tuple per point and a unique, non-empty name;
-/// otherwise an [`io::ErrorKind::InvalidInput`] error is returned and nothing is written.
-/// The arrays are encoded from where they are and streamed to the file.
+/// Every array must have exactly one tuple per point and a unique, non-empty name, and the
+/// points must be 3-vectors; otherwise an [`io::ErrorKind::InvalidInput`] error is returned
+/// and nothing is written. The arrays are encoded from where they are and streamed to the
+/// file.
 pub fn write_vtu(
     path: &Path,
-    points: Cow<'_, [[f64; 3]]>,
+    points: ArrayData<'_>,
     arrays: Vec<PointArray<'_>>,
 ) -> io::Result<()> {
+    if !points.is_vectors() {
+        return Err(invalid_input("the points of a .vtu are 3-vectors".into()));
+    }
     check_vtu(points.len(), &arrays)?;
     write_atomic_with(path, |w| vtu::write(w, &points, &arrays))
 }
@@ -424,7 +452,7 @@ mod tests {
         let ids = [i64::MIN, 0, i64::MAX];
         write_vtu(
             &path,
-            Cow::Borrowed(&points),
+            ArrayData::Vectors3(Cow::Borrowed(&points)),
             vec![
                 PointArray {
                     name: "density",
@@ -473,47 +501,60 @@ mod tests {
     }
 
     /// Arrays many times the encoder's piece (8 kB), whose lengths are not multiples of
-    /// three bytes (base64's group), come back bit for bit.
+    /// three bytes (base64's group), come back bit for bit, given or computed per point.
     #[test]
     fn large_vtu_round_trips_through_vtkio() {
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("large.vtu");
         let n = 5003;
-        let points: Vec<[f64; 3]> = (0..n)
-            .map(|i| [i as f64 * 0.1, (i as f64).sin(), -1.0 / (1.0 + i as f64)])
-            .collect();
-        let pressure: Vec<f64> = (0..n).map(|i| (i as f64).sqrt() * 1e3).collect();
+        let point = |i: usize| [i as f64 * 0.1, (i as f64).sin(), -1.0 / (1.0 + i as f64)];
+        let pressure = |i: usize| (i as f64).sqrt() * 1e3;
         let ids: Vec<i64> = (0..n as i64).map(|i| i * 7 - 9).collect();
+        let velocity: Vec<[f64; 3]> = (0..n).map(|i| [1.0, i as f64, 0.0]).collect();
         write_vtu(
             &path,
-            Cow::Borrowed(&points),
+            ArrayData::Vectors3Of(n, &point),
             vec![
                 PointArray {
                     name: "pressure",
-                    data: ArrayData::Scalars(Cow::Borrowed(&pressure)),
+                    data: ArrayData::ScalarsOf(n, &pressure),
                 },
                 PointArray {
                     name: "id",
                     data: ArrayData::Ints(Cow::Borrowed(&ids)),
                 },
+                PointArray {
+                    name: "velocity",
+                    data: ArrayData::Vectors3(Cow::Borrowed(&velocity)),
+                },
             ],
         )
         .unwrap();
         let piece = read_piece(&path);
-        assert_eq!(piece.points, IOBuffer::F64(points.as_flattened().to_vec()));
-        assert_eq!(array(&piece, "pressure").data, IOBuffer::F64(pressure));
+        let points: Vec<f64> = (0..n).flat_map(point).collect();
+        assert_eq!(piece.points, IOBuffer::F64(points));
+        let p: Vec<f64> = (0..n).map(pressure).collect();
+        assert_eq!(array(&piece, "pressure").data, IOBuffer::F64(p));
         assert_eq!(array(&piece, "id").data, IOBuffer::I64(ids));
+        let v = array(&piece, "velocity");
+        assert_eq!(v.num_comp(), 3);
+        assert_eq!(v.data, IOBuffer::F64(velocity.as_flattened().to_vec()));
         let (conn, offs) = piece.cells.cell_verts.clone().into_xml();
         assert_eq!(conn, (0..n as u64).collect::<Vec<_>>());
         assert_eq!(offs, (1..=n as u64).collect::<Vec<_>>());
         assert_eq!(piece.cells.types.len(), n);
+        // Points that are not 3-vectors are refused before anything is written.
+        let bad = dir.path().join("bad.vtu");
+        let err = write_vtu(&bad, ArrayData::ScalarsOf(n, &pressure), vec![]).unwrap_err();
+        assert_eq!(err.kind(), io::ErrorKind::InvalidInput);
+        assert!(!bad.exists() && !tmp_path(&bad).exists());
     }
 
     #[test]
     fn vtu_with_no_points_and_no_arrays() {
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("empty.vtu");
-        write_vtu(&path, Cow::Borrowed(&[]), vec![]).unwrap();
+        write_vtu(&path, ArrayData::Vectors3(Cow::Borrowed(&[])), vec![]).unwrap();
         let piece = read_piece(&path);
         assert_eq!(piece.num_points(), 0);
         assert_eq!(piece.cells.num_cells(), 0);
@@ -527,7 +568,7 @@ mod tests {
         let short = [1.0];
         let err = write_vtu(
             &path,
-            Cow::Borrowed(&pts),
+            ArrayData::Vectors3(Cow::Borrowed(&pts)),
             vec![PointArray {
                 name: "p",
                 data: ArrayData::Scalars(Cow::Borrowed(&short)),
@@ -540,7 +581,12 @@ mod tests {
             name: "p",
             data: ArrayData::Scalars(Cow::Borrowed(&ok)),
         };
-        let err = write_vtu(&path, Cow::Borrowed(&pts), vec![a.clone(), a]).unwrap_err();
+        let err = write_vtu(
+            &path,
+            ArrayData::Vectors3(Cow::Borrowed(&pts)),
+            vec![a.clone(), a],
+        )
+        .unwrap_err();
         assert_eq!(err.kind(), io::ErrorKind::InvalidInput);
         assert!(!path.exists());
         assert!(!tmp_path(&path).exists());
@@ -828,7 +874,7 @@ mod tests {
             let name = format!("frame_{k:05}.vtu");
             write_vtu(
                 &frames.join(&name),
-                Cow::Borrowed(&pts),
+                ArrayData::Vectors3(Cow::Borrowed(&pts)),
                 vec![
                     PointArray {
                         name: "velocity",

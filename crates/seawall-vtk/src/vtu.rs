@@ -14,11 +14,11 @@ use crate::{ArrayData, PointArray, xml_attr_escape};
 /// Bytes handed to the encoder at a time.
 const PIECE: usize = 8192;
 
-/// Write the `.vtu` document of `points` (one `VTK_VERTEX` cell each) and `arrays`, already
-/// checked to hold one tuple per point under unique names.
+/// Write the `.vtu` document of `points` (3-vectors, one `VTK_VERTEX` cell each) and
+/// `arrays`, already checked to hold one tuple per point under unique names.
 pub(crate) fn write(
     w: &mut impl Write,
-    points: &[[f64; 3]],
+    points: &ArrayData,
     arrays: &[PointArray],
 ) -> io::Result<()> {
     let n = points.len();
@@ -32,7 +32,7 @@ pub(crate) fn write(
     let first = |vector: bool| {
         arrays
             .iter()
-            .find(|a| matches!(a.data, ArrayData::Vectors3(_)) == vector)
+            .find(|a| a.data.is_vectors() == vector)
             .map(|a| xml_attr_escape(a.name))
     };
     if let Some(name) = first(false) {
@@ -43,49 +43,41 @@ pub(crate) fn write(
     }
     w.write_all(b">")?;
     for a in arrays {
-        let name = xml_attr_escape(a.name);
-        match &a.data {
-            ArrayData::Scalars(v) => {
-                data_array(w, "Float64", &name, 1, v.iter().map(|x| x.to_le_bytes()))?
-            }
-            ArrayData::Vectors3(v) => data_array(
-                w,
-                "Float64",
-                &name,
-                3,
-                v.as_flattened().iter().map(|x| x.to_le_bytes()),
-            )?,
-            ArrayData::Ints(v) => {
-                data_array(w, "Int64", &name, 1, v.iter().map(|x| x.to_le_bytes()))?
-            }
-        }
+        values(w, &xml_attr_escape(a.name), &a.data)?;
     }
     w.write_all(b"</PointData><Points>")?;
-    data_array(
-        w,
-        "Float64",
-        "Points",
-        3,
-        points.as_flattened().iter().map(|x| x.to_le_bytes()),
-    )?;
+    values(w, "Points", points)?;
     w.write_all(b"</Points><Cells>")?;
-    data_array(
-        w,
-        "UInt64",
-        "connectivity",
-        1,
-        (0..n).map(|i| (i as u64).to_le_bytes()),
-    )?;
-    data_array(
-        w,
-        "UInt64",
-        "offsets",
-        1,
-        (0..n).map(|i| (i as u64 + 1).to_le_bytes()),
-    )?;
+    let index = |i: usize, first: u64| (i as u64 + first).to_le_bytes();
+    data_array(w, "UInt64", "connectivity", 1, (0..n).map(|i| index(i, 0)))?;
+    data_array(w, "UInt64", "offsets", 1, (0..n).map(|i| index(i, 1)))?;
     // VTK_VERTEX = 1.
     data_array(w, "UInt8", "types", 1, (0..n).map(|_| [1u8]))?;
     w.write_all(b"</Cells></Piece></UnstructuredGrid></VTKFile>\n")
+}
+
+/// The data array `name` of `data`.
+fn values(w: &mut impl Write, name: &str, data: &ArrayData) -> io::Result<()> {
+    let vector = |v: [f64; 3]| -> [u8; 24] {
+        let mut b = [0; 24];
+        for (b, x) in b.chunks_exact_mut(8).zip(v) {
+            b.copy_from_slice(&x.to_le_bytes());
+        }
+        b
+    };
+    match data {
+        ArrayData::Scalars(v) => {
+            data_array(w, "Float64", name, 1, v.iter().map(|x| x.to_le_bytes()))
+        }
+        ArrayData::Vectors3(v) => data_array(w, "Float64", name, 3, v.iter().map(|&v| vector(v))),
+        ArrayData::Ints(v) => data_array(w, "Int64", name, 1, v.iter().map(|x| x.to_le_bytes())),
+        ArrayData::ScalarsOf(n, f) => {
+            data_array(w, "Float64", name, 1, (0..*n).map(|i| f(i).to_le_bytes()))
+        }
+        ArrayData::Vectors3Of(n, f) => {
+            data_array(w, "Float64", name, 3, (0..*n).map(|i| vector(f(i))))
+        }
+    }
 }
 
 /// One inline `binary` data array: base64 of the byte count (`UInt64`, little-endian)

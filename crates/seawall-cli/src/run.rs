@@ -1,5 +1,6 @@
 //! One run of a scene: the step loop, output, progress and the summary.
 
+use std::borrow::Cow;
 use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -194,14 +195,14 @@ where
 }
 
 /// The scene without the fluid particles that a body covers (inside it or within `dp/2`
-/// of its surface): the fill of the fluid regions ignores bodies.
-pub fn carved<const D: usize>(scene: &Scene<D>, boundary: &Boundary<D>) -> Scene<D>
+/// of its surface): the fill of the fluid regions ignores bodies. The scene itself where
+/// no body covers any, so that its particles are not held twice through the run.
+pub fn carved<'a, const D: usize>(scene: &'a Scene<D>, boundary: &Boundary<D>) -> Cow<'a, Scene<D>>
 where
     Dim<D>: BodyDim<D>,
 {
-    let mut out = scene.clone();
     if boundary.bodies.is_empty() {
-        return out;
+        return Cow::Borrowed(scene);
     }
     let gap = 0.5 * scene.params.dp;
     let keep: Vec<bool> = scene
@@ -212,15 +213,19 @@ where
             !boundary.bodies.iter().any(|b| b.near(&x, gap))
         })
         .collect();
+    if keep.iter().all(|&k| k) {
+        return Cow::Borrowed(scene);
+    }
     let pick = |v: &[[f64; D]]| -> Vec<[f64; D]> {
         v.iter()
             .zip(&keep)
             .filter_map(|(p, k)| k.then_some(*p))
             .collect()
     };
+    let mut out = scene.clone();
     out.positions = pick(&scene.positions);
     out.velocities = pick(&scene.velocities);
-    out
+    Cow::Owned(out)
 }
 
 /// The damped settling phase before t = 0 (see [`Relaxation`]): step with the walls and

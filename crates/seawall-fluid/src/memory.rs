@@ -2,8 +2,9 @@
 //!
 //! Checked against the peak resident memory that `seawall bench --particles 400000
 //! --steps 3 --threads 1 [--dimension 3]` reports (2026-12-18, after frames were streamed
-//! to disk): 2D, 399 618 fluid and 10 738 boundary particles: estimate 124.5 MiB, measured
-//! 130.7 MiB (-5 %); 3D, 400 554 and 174 928: estimate 168.0 MiB, measured 167.0 MiB (+1 %).
+//! to disk and the scene stopped being held twice): 2D, 399 618 fluid and 10 738 boundary
+//! particles: estimate 103.2 MiB, measured 115.8 MiB (-11 %); 3D, 400 554 and 174 928:
+//! estimate 146.6 MiB, measured 148.8 MiB (-1 %).
 
 use crate::{FluidParams, IntegratorKind};
 
@@ -15,9 +16,8 @@ pub const BASELINE_BYTES: usize = 8 << 20;
 /// velocities (`16 D`), the particle fields and their copy kept as the last good state
 /// (`16 D + 20` each), the rates (`16 D + 32`), the predicted velocity and density
 /// (`8 D + 8`), the sort's order, cell keys and gather buffer (`8 D + 8`), the
-/// predictor-corrector's saved positions (`8 D`), and the arrays a frame builds to write
-/// (56: points and velocity padded to 3D, the pressure; the rest is streamed from the
-/// particles). With a per-particle alpha (Balsara switch or variable alpha)
+/// predictor-corrector's saved positions (`8 D`); a frame is streamed from the particles'
+/// arrays and adds nothing (but its ids, 8 bytes, when asked for). With a per-particle alpha (Balsara switch or variable alpha)
 /// the switch state and the pair alpha add 24; with variable alpha, alpha itself, its last
 /// good copy and its predicted value 24 more. (Measured on the 2D dam break at dp =
 /// 0.2 mm, 163 306 particles, 5 steps, before the frame change: both switches on raise the
@@ -35,14 +35,13 @@ pub fn bytes_per_particle<const D: usize>(params: &FluidParams<D>) -> usize {
     } else {
         0
     };
-    let frame = 56;
     let switches = if params.per_particle_alpha() { 24 } else { 0 };
     let variable = if params.variable_alpha.is_some() {
         24
     } else {
         0
     };
-    scene + 2 * particles + rates + predicted + sort + saved + frame + switches + variable
+    scene + 2 * particles + rates + predicted + sort + saved + switches + variable
 }
 
 /// The estimated peak resident memory of a run with `params`, `fluid` particles and
@@ -66,8 +65,8 @@ pub fn estimate<const D: usize>(
 /// twice the first figure besides. (SPHERIC Test 2 at dp = 0.05 m, 5 280 fluid particles,
 /// `seawall validate spheric2 --quick --set time.end=0.05 --set output.interval=0.05 --set
 /// diagnostics.interval=0.05`, 2026-12-18: Monaghan & Kos walls, 15 130 boundary particles,
-/// estimate 11.1 MiB against a peak of 12.5 MiB; Adami walls, 16 332 wall particles, 13.3
-/// against 14.9 MiB.)
+/// estimate 10.8 MiB against a peak of 12.2 MiB; Adami walls, 16 332 wall particles, 12.9
+/// against 14.0 MiB.)
 pub fn bytes_per_boundary_particle(dim: usize, filled: bool) -> usize {
     let surface = 16 * dim + 32;
     if filled {

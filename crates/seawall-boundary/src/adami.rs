@@ -176,7 +176,7 @@ impl<const D: usize> WallParticles<D> {
         let k = K::new(D, self.h);
         let s2 = self.support * self.support;
         let (rho0, c0, gamma, g) = (self.rho0, self.c0, self.gamma, self.gravity);
-        let (wx, wa) = (&self.x, &self.a);
+        let (wx, wa, viscosity) = (&self.x, &self.a, self.viscosity);
         self.p_rho2
             .par_iter_mut()
             .zip(self.rho.par_iter_mut())
@@ -189,18 +189,21 @@ impl<const D: usize> WallParticles<D> {
                 let p = adami_wall_pressure(&k, s2, &wx[w], &g_w, fluid);
                 let rho = tait_density(p, rho0, c0, gamma);
                 *out = p / (rho * rho);
-                *rho_w = rho;
-                *c_w = tait_sound_speed(rho, rho0, c0, gamma);
+                if viscosity.is_some() {
+                    *rho_w = rho;
+                    *c_w = tait_sound_speed(rho, rho0, c0, gamma);
+                }
             });
         let (wx, wn, wv, m, grid) = (&self.x, &self.n, &self.v, self.mass, &self.grid);
-        let (wp, wrho, wc, viscosity) = (&self.p_rho2, &self.rho, &self.c, self.viscosity);
+        let (wp, wrho, wc) = (&self.p_rho2, &self.rho, &self.c);
         acc.par_iter_mut()
             .zip(drho.par_iter_mut())
             .with_min_len(256)
             .enumerate()
             .for_each(|(a, (acc_a, drho_a))| {
                 let (xa, va, pa, rho_a) = (fluid.x[a], fluid.v[a], fluid.p_rho2[a], fluid.rho[a]);
-                let c_a = tait_sound_speed(rho_a, rho0, c0, gamma);
+                // The sound speed for the viscosity, once the particle has a wall neighbour.
+                let mut c_a = None;
                 let mut f = Vector::<D>::zeros();
                 let mut d = 0.0;
                 grid.for_each_range(&xa, |range| {
@@ -215,6 +218,9 @@ impl<const D: usize> WallParticles<D> {
                             let pi = match viscosity {
                                 Some((alpha, beta)) => {
                                     let vr = mirrored_ghost_vr(&v_aw, &wn[w], &r);
+                                    let c_a = *c_a.get_or_insert_with(|| {
+                                        tait_sound_speed(rho_a, rho0, c0, gamma)
+                                    });
                                     let v_sig = signal_velocity(c_a, wc[w], vr / dist, beta);
                                     let inv_rho_bar = 2.0 / (rho_a + wrho[w]);
                                     artificial_viscosity(vr / dist, v_sig, inv_rho_bar, alpha)

@@ -122,6 +122,12 @@ impl<const D: usize> WallParticles<D> {
         }
     }
 
+    /// The surface normals, in the order of `x`.
+    #[cfg(test)]
+    pub(crate) fn normals(&self) -> &[Vector<D>] {
+        &self.n
+    }
+
     /// Their lattice spacing, the fluid's `dp` [m].
     pub fn spacing(&self) -> f64 {
         self.spacing

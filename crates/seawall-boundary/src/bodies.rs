@@ -322,8 +322,14 @@ where
             let (dist, q) = <Dim<D> as WallDim<D>>::project(&self.surface, &local);
             if dist < depth {
                 inside.push(p);
-                // The surface normal towards the fluid, in the body's frame.
-                normals_local.push(lift(&((q - local) / dist)));
+                // The surface normal towards the fluid, in the body's frame (zero on the
+                // surface itself, where its side is not known).
+                let n = if dist > 0.0 {
+                    (q - local) / dist
+                } else {
+                    Vector::<D>::zeros()
+                };
+                normals_local.push(lift(&n));
             }
         });
         let st = &self.rigid.state;

@@ -12,7 +12,8 @@ use crate::shapes::{Dim, WallDim};
 use crate::{BoundaryMethod, BoundaryParams, WallSpec};
 
 /// The unit vector from `p` (a point in a wall's solid) to the nearest point of any of the
-/// wall surfaces `shapes`: the surface normal there, towards the fluid.
+/// wall surfaces `shapes`: the surface normal there, towards the fluid. Zero for a point on
+/// a surface, whose side is not known (its wall particle then has no viscous interaction).
 fn nearest_normal<const D: usize>(
     shapes: &[<Dim<D> as WallDim<D>>::Shape],
     p: &Vector<D>,
@@ -20,12 +21,12 @@ fn nearest_normal<const D: usize>(
 where
     Dim<D>: WallDim<D>,
 {
-    let (dist, q) = shapes
+    shapes
         .iter()
         .map(|s| <Dim<D> as WallDim<D>>::project(s, p))
         .min_by(|a, b| a.0.total_cmp(&b.0))
-        .expect("a wall particle lies behind some wall");
-    (q - p) / dist
+        .filter(|(dist, _)| *dist > 0.0)
+        .map_or(Vector::<D>::zeros(), |(dist, q)| (q - p) / dist)
 }
 
 /// The walls of a scene in `D` dimensions.
@@ -340,6 +341,41 @@ mod tests {
         // The floor's first row at y = -0.05; the far wall's at x = 1.05, 0.02 past its face.
         let points = [at(0.5, -0.04), at(0.5, -0.06), at(1.04, 0.5), at(1.06, 0.5)];
         assert_eq!(w.escaped(&points), vec![1, 3]);
+    }
+
+    /// The wall particles of a tank carry the normal of the face nearest them, towards the
+    /// fluid: up under the floor, inwards behind the side walls, diagonal beyond a corner.
+    #[test]
+    fn adami_wall_particles_carry_their_faces_normals() {
+        let tank = WallSpec::Tank {
+            min: vec![0.0, 0.0],
+            max: vec![1.0, 0.5],
+            open_top: true,
+        };
+        let params = BoundaryParams {
+            method: BoundaryMethod::Adami,
+            ..params()
+        };
+        let w =
+            Walls::<2>::new(&[tank], &params, &crate::test_fluid(0.1, 0.13, 10.0), 10.0).unwrap();
+        let wp = w.wall_particles.as_ref().unwrap();
+        let (mut floor, mut corner) = (0, 0);
+        for (p, n) in wp.x.iter().zip(wp.normals()) {
+            assert!((n.norm() - 1.0).abs() < 1e-12, "{p:?}: {n:?}");
+            if p[1] < 0.0 && p[0] > 0.0 && p[0] < 1.0 {
+                assert_eq!(*n, Vector::<2>::new(0.0, 1.0), "{p:?}");
+                floor += 1;
+            } else if p[0] > 1.0 && p[1] > 0.0 {
+                assert_eq!(*n, Vector::<2>::new(-1.0, 0.0), "{p:?}");
+            } else if p[0] < 0.0 && p[1] < 0.0 {
+                let towards = -p / p.norm();
+                assert!((n - towards).norm() < 1e-12, "{p:?}: {n:?}");
+                corner += 1;
+            }
+        }
+        // Three rows within the kernel support 2h = 0.26 below the floor (0.05, 0.15, 0.25).
+        assert_eq!(floor, 3 * 10);
+        assert!(corner > 0);
     }
 
     /// A particle out past an open tank's end wall above its top went over the wall (a

@@ -519,17 +519,19 @@ where
         self.len() == 0
     }
 
+    /// The fluid particles that have spilled out of an open tank over a wall (see
+    /// [`Walls::spilled`]), in storage order: the run takes them out.
+    pub fn spilled(&self, x: &[Vector<D>]) -> Vec<usize> {
+        self.walls.spilled(x)
+    }
+
     /// The first fluid particle (in storage order) beyond a tank wall or inside a body,
     /// with what it crossed.
     pub fn first_penetration(&self, x: &[Vector<D>]) -> Option<(usize, String)> {
-        let tank = self.walls.first_escaped(x).map(|(i, w)| {
-            let how = if self.walls.over_the_top(w, &x[i]) {
-                "over the top of a wall"
-            } else {
-                "through a wall"
-            };
-            (i, format!("walls[{w}] (it left the tank {how})"))
-        });
+        let tank = self
+            .walls
+            .first_escaped(x)
+            .map(|(i, w)| (i, format!("walls[{w}] (it left the tank through a wall)")));
         let body = self.bodies.iter().filter_map(|body| {
             x.par_iter()
                 .position_first(|p| body.holds(p))

@@ -185,12 +185,28 @@ where
     /// counted when it is outside the box of a tank wall (the open top extends upwards
     /// without limit) by more than the depth of the walls' first particle row behind that
     /// face (zero for the repulsive methods; for Adami et al.'s wall particles `dp / 2`
-    /// where the face lies on the fluid's lattice); polylines and meshes have no inside and
-    /// are not checked.
+    /// where the face lies on the fluid's lattice), unless it is above the top of an open
+    /// tank (it has [spilled](Self::spilled) over a wall); polylines and meshes have no
+    /// inside and are not checked.
     pub fn escaped(&self, x: &[Vector<D>]) -> Vec<usize> {
         let tanks = self.tank_boxes();
         (0..x.len())
             .filter(|&i| Self::outside(&tanks, &x[i]).is_some())
+            .collect()
+    }
+
+    /// Indices of the points that have left an open tank over the top of a wall: outside
+    /// its box and above its top. Such fluid is gone from the tank, as water splashed out of
+    /// an open tank is (the run takes it out, see `Boundary::spilled`).
+    pub fn spilled(&self, x: &[Vector<D>]) -> Vec<usize> {
+        let tanks = self.tank_boxes();
+        if tanks.iter().all(|t| t.top.is_none()) {
+            return Vec::new();
+        }
+        x.par_iter()
+            .enumerate()
+            .filter(|(_, p)| tanks.iter().any(|t| t.spilled(p)))
+            .map(|(i, _)| i)
             .collect()
     }
 
@@ -205,18 +221,13 @@ where
         Self::outside(&tanks, &x[i]).map(|w| (i, w))
     }
 
-    /// Whether `p`, outside the tank `walls[w]`, left it over the top of its open side (a
-    /// splash over a wall) rather than through a wall.
-    pub fn over_the_top(&self, w: usize, p: &Vector<D>) -> bool {
-        matches!(&self.specs[w], WallSpec::Tank { max, open_top: true, .. } if p[D - 1] > max[D - 1])
-    }
-
-    /// The index of the first tank whose box does not hold `p`.
-    fn outside(tanks: &[(usize, Vec<f64>, Vec<f64>)], p: &Vector<D>) -> Option<usize> {
+    /// The index of the first tank whose box does not hold `p`, where `p` has not spilled
+    /// over its top.
+    fn outside(tanks: &[TankBox], p: &Vector<D>) -> Option<usize> {
         tanks
             .iter()
-            .find(|(_, lo, hi)| !<Dim<D> as WallDim<D>>::inside_box(lo, hi, p))
-            .map(|(w, _, _)| *w)
+            .find(|t| !t.holds::<D>(p) && !t.spilled(p))
+            .map(|t| t.wall)
     }
 
     /// The tank box `[min, max]` grown on each face by the depth of the first row of wall
@@ -233,22 +244,56 @@ where
     }
 
     /// The boxes of the tank walls, with their indices among the walls.
-    fn tank_boxes(&self) -> Vec<(usize, Vec<f64>, Vec<f64>)> {
+    fn tank_boxes(&self) -> Vec<TankBox> {
         self.specs
             .iter()
             .enumerate()
             .filter_map(|(w, s)| match s {
                 WallSpec::Tank { min, max, open_top } => {
-                    let (min, mut max) = self.past_first_row(min, max);
+                    let (lo, mut hi) = self.past_first_row(min, max);
                     if *open_top {
                         // Far above, but not so far that the cuboid test loses precision.
-                        max[D - 1] += 1e3 * (max[D - 1] - min[D - 1]).max(1.0);
+                        hi[D - 1] += 1e3 * (hi[D - 1] - lo[D - 1]).max(1.0);
                     }
-                    Some((w, min, max))
+                    let top = open_top.then_some(max[D - 1]);
+                    Some(TankBox {
+                        wall: w,
+                        lo,
+                        hi,
+                        top,
+                    })
                 }
                 _ => None,
             })
             .collect()
+    }
+}
+
+/// A tank's box as the penetration checks use it.
+struct TankBox {
+    /// Its index among the walls.
+    wall: usize,
+    /// The box, grown by the first row of wall particles (the open top far up).
+    lo: Vec<f64>,
+    hi: Vec<f64>,
+    /// The height of an open tank's walls; `None` for a closed tank.
+    top: Option<f64>,
+}
+
+impl TankBox {
+    fn holds<const D: usize>(&self, p: &Vector<D>) -> bool
+    where
+        Dim<D>: WallDim<D>,
+    {
+        <Dim<D> as WallDim<D>>::inside_box(&self.lo, &self.hi, p)
+    }
+
+    /// Whether `p` is outside the tank's walls and above their top.
+    fn spilled<const D: usize>(&self, p: &Vector<D>) -> bool
+    where
+        Dim<D>: WallDim<D>,
+    {
+        self.top.is_some_and(|top| p[D - 1] > top && !self.holds(p))
     }
 }
 
@@ -378,12 +423,16 @@ mod tests {
         assert!(corner > 0);
     }
 
-    /// A particle out past an open tank's end wall above its top went over the wall (a
-    /// splash); below the top, or out of a closed tank, it went through one.
+    /// A particle out past an open tank's end wall above its top has spilled over the wall,
+    /// and is not counted as escaped; below the top, or out of a closed tank, it went
+    /// through a wall.
     #[test]
     fn a_splash_over_an_open_top_is_told_from_a_leak() {
         let at = |x: f64, y: f64| Vector::<2>::new(x, y);
-        for (open_top, over) in [(true, true), (false, false)] {
+        let points = [at(0.5, 0.4), at(1.1, 0.6), at(1.1, 0.4), at(0.5, 0.8)];
+        for (open_top, spilled, escaped) in
+            [(true, vec![1], vec![2]), (false, vec![], vec![1, 2, 3])]
+        {
             let tank = WallSpec::Tank {
                 min: vec![0.0, 0.0],
                 max: vec![1.0, 0.5],
@@ -396,8 +445,9 @@ mod tests {
                 10.0,
             )
             .unwrap();
-            assert_eq!(w.over_the_top(0, &at(1.1, 0.6)), over);
-            assert!(!w.over_the_top(0, &at(1.1, 0.4)));
+            assert_eq!(w.spilled(&points), spilled);
+            assert_eq!(w.escaped(&points), escaped);
+            assert_eq!(w.first_escaped(&points), Some((escaped[0], 0)));
         }
     }
 

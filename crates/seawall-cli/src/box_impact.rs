@@ -129,7 +129,7 @@ pub fn validate(
         num(&metrics["seawall"]["arrival_s"]),
         num(&metrics["experiment"]["arrival_s"])
     );
-    print_verdict(out, report.escaped_particles, passed);
+    print_verdict(out, &report, passed);
     Ok(passed)
 }
 

@@ -56,6 +56,12 @@ where
                 r.particle_steps_per_second,
                 r.output_seconds
             );
+            if r.spilled_particles > 0 {
+                println!(
+                    "{} particles spilled out of an open tank and were taken out of the run",
+                    r.spilled_particles
+                );
+            }
             println!("wrote {}", opts.out.display());
             ExitCode::SUCCESS
         }

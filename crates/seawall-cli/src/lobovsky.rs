@@ -402,7 +402,7 @@ pub fn validate(
             metrics["dp_m"] = json!(scene.params.dp);
             write_metrics(out, "lobovsky_2d", &a.resolution, metrics, &report)?;
             a.print();
-            print_verdict(out, report.escaped_particles, passed);
+            print_verdict(out, &report, passed);
             Ok(passed)
         }
         Err(e) => {

@@ -25,6 +25,9 @@ pub struct Progress {
     pub last_frame_time: f64,
     /// Most particles outside their tank at any frame so far.
     pub escaped: usize,
+    /// Particles taken out after they spilled over an open tank's wall, so far.
+    #[serde(default)]
+    pub spilled: usize,
     /// Wall time of the step loop so far [s].
     pub wall_seconds: f64,
     /// Wall time of output so far [s].

@@ -58,6 +58,8 @@ pub struct RunReport {
     pub particle_steps_per_second: f64,
     /// Most fluid particles found beyond a tank wall or inside a body at any frame.
     pub escaped_particles: usize,
+    /// Fluid particles taken out of the run after they spilled over an open tank's wall.
+    pub spilled_particles: usize,
     /// Where the step loop's time went (this process's steps only, after a restart).
     pub phases: PhaseTimes,
     /// The summary as written to `summary.json`.
@@ -349,6 +351,10 @@ where
             failure = Some(e);
             break;
         }
+        // Water splashed out of an open tank is gone from it: the run takes it out.
+        let spilled = boundary.spilled(&sim.particles.x);
+        sim.remove(&spilled);
+        prog.spilled += spilled.len();
         probe(&sim);
         let t0 = Instant::now();
         gauges.sample(&sim, &boundary.bodies);
@@ -406,6 +412,7 @@ where
         relaxation_seconds: prog.relaxation_seconds,
         particle_steps_per_second: n as f64 * sim.step as f64 / prog.wall_seconds.max(1e-12),
         escaped_particles: prog.escaped,
+        spilled_particles: prog.spilled,
         phases: sim.phases,
         summary: json!(null),
     };
@@ -576,6 +583,7 @@ fn summary<const D: usize>(
         "threads": rayon::current_num_threads(),
         "frames": frames,
         "escaped_particles": r.escaped_particles,
+        "spilled_particles": r.spilled_particles,
         "dp_m": scene.params.dp,
         "h_m": scene.params.h,
         "c0_m_per_s": scene.params.c0,

@@ -397,7 +397,7 @@ pub fn validate(
             (estimate as f64 / peak as f64 - 1.0) * 100.0
         );
     }
-    print_verdict(out, report.escaped_particles, passed);
+    print_verdict(out, &report, passed);
     Ok(passed)
 }
 

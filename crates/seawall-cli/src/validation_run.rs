@@ -74,6 +74,7 @@ pub fn write_metrics(
         "particle_steps_per_second": r.particle_steps_per_second,
         "threads": rayon::current_num_threads(),
         "escaped_particles": r.escaped_particles,
+        "spilled_particles": r.spilled_particles,
     });
     if let (Some(m), Some(run)) = (metrics.as_object_mut(), run.as_object()) {
         m.extend(run.clone());
@@ -94,9 +95,12 @@ pub fn write_metrics(
 
 /// Prints the last lines of a validation's report: the particles that crossed a wall or
 /// entered a body, with the verdict, and where the metrics are.
-pub fn print_verdict(out: &Path, escaped: usize, passed: bool) {
+pub fn print_verdict(out: &Path, report: &RunReport, passed: bool) {
     println!(
-        "  {escaped} particles crossed a wall or entered a body; all targets: {}",
+        "  {} particles crossed a wall or entered a body, {} spilled out of an open tank; \
+         all targets: {}",
+        report.escaped_particles,
+        report.spilled_particles,
         if passed { "PASSED" } else { "FAILED" }
     );
     println!("  wrote {}", out.join("metrics.json").display());

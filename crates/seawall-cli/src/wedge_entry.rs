@@ -128,6 +128,6 @@ pub fn validate(
         TOLERANCE * 100.0,
         bem_error.map_or("n/a".into(), |e| format!("{:.2} %", e * 100.0)),
     );
-    print_verdict(out, report.escaped_particles, passed);
+    print_verdict(out, &report, passed);
     Ok(passed)
 }

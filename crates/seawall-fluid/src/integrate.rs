@@ -21,7 +21,7 @@ use crate::diagnostics::{Criterion, first_invalid, lift};
 use crate::dispatch::{PassInputs, fluid_pass};
 use crate::grid::CellGrid;
 use crate::kernel::{CubicSpline, Gaussian, Kernel, KernelKind, WendlandC2};
-use crate::particles::permute;
+use crate::particles::{permute, retain};
 use crate::scheme::{Rates, Switch, summation_density_pass};
 use crate::timestep::stable_dt;
 use crate::{DensityMode, FluidParams, IntegratorKind, Particles, Vector};
@@ -222,6 +222,29 @@ impl<const D: usize> Simulation<D> {
     /// The state before the last step (the last one that passed every check).
     pub fn last_good(&self) -> &Particles<D> {
         &self.last_good
+    }
+
+    /// Take the particles at `indices` (ascending) out of the run, with their rates: fluid
+    /// that has left the domain of the walls (spilled out of an open tank). The next step
+    /// goes on from the others' state as it was.
+    pub fn remove(&mut self, indices: &[usize]) {
+        if indices.is_empty() {
+            return;
+        }
+        let mut keep = vec![true; self.particles.len()];
+        for &i in indices {
+            keep[i] = false;
+        }
+        self.particles.retain(&keep);
+        let r = &mut self.rates;
+        retain(&mut r.acc, &keep);
+        retain(&mut r.drho, &keep);
+        retain(&mut r.xsph, &keep);
+        retain(&mut r.vis, &keep);
+        retain(&mut r.p_rho2, &keep);
+        retain(&mut r.c, &keep);
+        retain(&mut r.switch, &keep);
+        retain(&mut r.alpha_eff, &keep);
     }
 
     /// Evaluate the rates at the initial state and the first time step, if not done yet.
@@ -770,5 +793,31 @@ mod tests {
             msg.contains("particle") && msg.contains("density") && msg.contains("step"),
             "{msg}"
         );
+    }
+
+    /// Removed particles take their rates with them: the others keep theirs, in order, and
+    /// the run steps on with both integrators.
+    #[test]
+    fn removed_particles_leave_with_their_rates() {
+        for integrator in [IntegratorKind::Leapfrog, IntegratorKind::PredictorCorrector] {
+            let mut sim = Simulation::new(params::<2>(integrator), spinning_ball::<2>(0.1, 0.01));
+            sim.step(&mut NoExternalForces).unwrap();
+            let n = sim.particles.len();
+            let gone = [0, 5, n - 1];
+            let kept: Vec<usize> = (0..n).filter(|i| !gone.contains(i)).collect();
+            let ids: Vec<u32> = kept.iter().map(|&i| sim.particles.id[i]).collect();
+            let acc: Vec<_> = kept.iter().map(|&i| sim.rates.acc[i]).collect();
+            let drho: Vec<_> = kept.iter().map(|&i| sim.rates.drho[i]).collect();
+            sim.remove(&gone);
+            assert_eq!(sim.particles.len(), n - 3);
+            assert_eq!(sim.particles.id, ids);
+            assert_eq!(sim.rates.acc, acc);
+            assert_eq!(sim.rates.drho, drho);
+            assert_eq!(sim.rates.xsph.len(), n - 3);
+            for _ in 0..3 {
+                sim.step(&mut NoExternalForces).unwrap();
+            }
+            assert_eq!(sim.particles.len(), n - 3);
+        }
     }
 }

@@ -57,6 +57,16 @@ impl<const D: usize> Particles<D> {
         copy(&mut self.alpha, &other.alpha);
     }
 
+    /// Keep the particles `i` with `keep[i]`, in order (every field alike).
+    pub fn retain(&mut self, keep: &[bool]) {
+        retain(&mut self.x, keep);
+        retain(&mut self.v, keep);
+        retain(&mut self.rho, keep);
+        retain(&mut self.mass, keep);
+        retain(&mut self.id, keep);
+        retain(&mut self.alpha, keep);
+    }
+
     /// Re-order every field so that new index `k` holds old index `order[k]`.
     pub fn permute(&mut self, order: &[u32]) {
         permute(&mut self.x, order);
@@ -66,6 +76,19 @@ impl<const D: usize> Particles<D> {
         permute(&mut self.id, order);
         permute(&mut self.alpha, order);
     }
+}
+
+/// Keep the entries `i` of `v` with `keep[i]`, in order; an empty `v` (a field the run does
+/// not carry) stays empty.
+pub(crate) fn retain<T>(v: &mut Vec<T>, keep: &[bool]) {
+    if v.is_empty() {
+        return;
+    }
+    let mut i = 0;
+    v.retain(|_| {
+        i += 1;
+        keep[i - 1]
+    });
 }
 
 /// `dst <- src`, by chunks in parallel once `dst` has the length of `src`.

@@ -85,8 +85,9 @@ impl FrameWriter {
         time: f64,
     ) -> io::Result<()> {
         let name = format!("frame_{:05}.vtu", self.count());
-        // Nothing is copied: the particles' arrays are streamed to the file, the 2D vectors
-        // padded to 3D, the pressures and ids computed, point by point as they are written.
+        // The particles' arrays are streamed to the file, the vectors padded to 3D and the
+        // pressures computed point by point as they are written; only the ids, when asked
+        // for, are copied (as Int64).
         let n = p.x.len();
         let point = |i: usize| lift(&p.x[i]);
         let velocity = |i: usize| lift(&p.v[i]);

@@ -213,9 +213,12 @@ where
         sim.dt,
         scene.end_time / sim.dt
     );
+    let mib = |b: usize| b as f64 / (1024.0 * 1024.0);
+    let checkpoint = seawall_fluid::memory::checkpoint_bytes_per_particle(D) * n;
     println!(
-        "memory estimate: {:.1} MiB",
-        bytes as f64 / (1024.0 * 1024.0)
+        "memory estimate: {:.1} MiB; {:.1} MiB while a checkpoint is written",
+        mib(bytes),
+        mib(bytes + checkpoint)
     );
     for g in &scene.gauges {
         match &g.kind {

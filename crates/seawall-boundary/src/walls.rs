@@ -365,21 +365,25 @@ mod tests {
         assert_eq!(w.escaped(&[inside, below]), vec![1]);
     }
 
-    /// With wall particles a fluid particle has left the tank once past their first row,
-    /// which lies `dp / 2` behind a face on the fluid's lattice and less behind one off it.
-    #[test]
-    fn adami_walls_count_a_particle_out_once_past_their_first_row() {
+    /// An open 2D tank from the origin to `max` with Adami et al. wall particles (dp = 0.1).
+    fn adami_tank(max: [f64; 2]) -> Walls<2> {
         let tank = WallSpec::Tank {
             min: vec![0.0, 0.0],
-            max: vec![1.03, 1.0],
+            max: max.to_vec(),
             open_top: true,
         };
         let params = BoundaryParams {
             method: BoundaryMethod::Adami,
             ..params()
         };
-        let w =
-            Walls::<2>::new(&[tank], &params, &crate::test_fluid(0.1, 0.13, 10.0), 10.0).unwrap();
+        Walls::<2>::new(&[tank], &params, &crate::test_fluid(0.1, 0.13, 10.0), 10.0).unwrap()
+    }
+
+    /// With wall particles a fluid particle has left the tank once past their first row,
+    /// which lies `dp / 2` behind a face on the fluid's lattice and less behind one off it.
+    #[test]
+    fn adami_walls_count_a_particle_out_once_past_their_first_row() {
+        let w = adami_tank([1.03, 1.0]);
         let n = w.wall_particles.as_ref().map_or(0, |p| p.len());
         assert!(n > 0);
         let at = |x: f64, y: f64| Vector::<2>::new(x, y);
@@ -392,17 +396,7 @@ mod tests {
     /// fluid: up under the floor, inwards behind the side walls, diagonal beyond a corner.
     #[test]
     fn adami_wall_particles_carry_their_faces_normals() {
-        let tank = WallSpec::Tank {
-            min: vec![0.0, 0.0],
-            max: vec![1.0, 0.5],
-            open_top: true,
-        };
-        let params = BoundaryParams {
-            method: BoundaryMethod::Adami,
-            ..params()
-        };
-        let w =
-            Walls::<2>::new(&[tank], &params, &crate::test_fluid(0.1, 0.13, 10.0), 10.0).unwrap();
+        let w = adami_tank([1.0, 0.5]);
         let wp = w.wall_particles.as_ref().unwrap();
         let (mut floor, mut corner) = (0, 0);
         for (p, n) in wp.x.iter().zip(wp.normals()) {

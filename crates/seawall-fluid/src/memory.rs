@@ -17,9 +17,9 @@ pub const BASELINE_BYTES: usize = 8 << 20;
 /// (`16 D + 20` each), the rates (`16 D + 32`), the predicted velocity and density
 /// (`8 D + 8`), the sort's order, cell keys and gather buffer (`8 D + 8`), the
 /// predictor-corrector's saved positions (`8 D`); a frame is streamed from the particles'
-/// arrays and adds nothing (but its ids, 8 bytes, when asked for). With a per-particle alpha (Balsara switch or variable alpha)
-/// the switch state and the pair alpha add 24; with variable alpha, alpha itself, its last
-/// good copy and its predicted value 24 more. (Measured on the 2D dam break at dp =
+/// arrays and adds nothing (but its ids, 8 bytes, when asked for). With a per-particle
+/// alpha (Balsara switch or variable alpha) the switch state and the pair alpha add 24;
+/// with variable alpha, alpha itself, its last good copy and its predicted value 24 more. (Measured on the 2D dam break at dp =
 /// 0.2 mm, 163 306 particles, 5 steps, before the frame change: both switches on raise the
 /// peak by 4.8 MiB, 31 bytes per particle, against the 48 counted here; the estimate is
 /// 111.3 MiB against a peak of 127.5 MiB, and 103.8 against 122.7 with them off.)
@@ -63,8 +63,10 @@ pub fn estimate<const D: usize>(
 /// rates and XSPH corrections: `8 (4 D + 3) + 4`), as `seawall_fluid::checkpoint::encode`
 /// builds it. (SPHERIC Test 2 at dp = 0.019 m with Adami walls, 98 368 fluid and 94 879 wall
 /// particles, `seawall validate spheric2 --set boundary.method=adami --resume`, 2026-12-18:
-/// estimate 57.6 MiB without it and 69.2 MiB with it, against a peak of 72.7 MiB; the same
-/// case's first 0.002 s without the relaxation, no checkpoint: 55.8 MiB.)
+/// estimate 57.6 MiB without it and 69.2 MiB with it, against a peak of 72.7 MiB soon after
+/// the resume and 85.4 MiB over the run to 4.42 s (what grows meanwhile, the gauge and body
+/// rows kept for the checkpoint and the final charts, is not counted); the same case's first
+/// 0.002 s without the relaxation, no checkpoint: 55.8 MiB.)
 pub fn checkpoint_bytes_per_particle(dim: usize) -> usize {
     8 * (4 * dim + 3) + 4
 }

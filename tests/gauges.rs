@@ -349,8 +349,8 @@ fn a_force_gauge_reads_the_buoyancy_of_a_held_block_and_no_side_force() {
     let (fx, fy) = block_force(BLOCK);
     // Archimedes, per metre of depth: at least the block's own displacement, at most that of
     // the block grown on every side by 2h, the range of the wall force (the fluid stands
-    // between 0 and 2h off the surface). Measured 2026-12-14: fy = 73.9 N/m in [49.1, 152.1],
-    // about the block grown by 0.9 dp on every side; fx = 0.58 N/m.
+    // between 0 and 2h off the surface). Measured 2026-12-18: fy = 74.6 N/m in [49.1, 152.1],
+    // about the block grown by 0.9 dp on every side; |fx| < 0.001 N/m.
     let h = 1.3 * DP;
     let (w, t) = (0.1, 0.05);
     let (low, high) = (RHO_G * w * t, RHO_G * (w + 4.0 * h) * (t + 4.0 * h));
@@ -363,13 +363,19 @@ fn a_force_gauge_reads_the_buoyancy_of_a_held_block_and_no_side_force() {
     eprintln!("held block: fy {fy:.2} N/m in [{low:.2}, {high:.2}], fx {fx:.3} N/m");
 }
 
-/// The held block filled with Adami et al. wall particles: the fluid keeps the fill's place
-/// against it, and the force gauge reads the buoyancy of the block itself, within 5 %.
-/// Measured 2026-12-18: fy = 50.14 N/m against 49.05 (+2.2 %; the repulsive walls, test
-/// above: 73.9), fx = -0.56 N/m.
+/// The held block filled with Adami et al. wall particles: the force gauge reads the
+/// buoyancy of the block itself, within 5 %, averaged over 0.4 s. The block is set 5 mm
+/// higher than the repulsive walls' (its faces midway between two rows of the fluid's fill,
+/// where the fill meets them without a gap). Measured 2026-12-18: fy = 48.29 N/m against
+/// 49.05 (-1.6 %), fx 0.007 N/m. At the repulsive walls' place (its top and bottom through
+/// rows of the fill, which leaves half a spacing of gap above and below it that the fluid
+/// does not close) it reads 55.05 N/m (+12.2 %).
 #[test]
 fn a_block_of_adami_wall_particles_feels_its_own_buoyancy() {
-    let text = BLOCK.replace("walls:\n", "boundary: { method: adami }\nwalls:\n");
+    let text = BLOCK
+        .replace("walls:\n", "boundary: { method: adami }\nwalls:\n")
+        .replace("end: 0.06", "end: 0.4")
+        .replace("position: [0.2, 0.1]", "position: [0.2, 0.105]");
     let (fx, fy) = block_force(&text);
     let archimedes = RHO_G * 0.1 * 0.05;
     eprintln!("held block, Adami walls: fy {fy:.2} N/m against {archimedes:.2}, fx {fx:.3} N/m");

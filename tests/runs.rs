@@ -679,3 +679,38 @@ fn a_particle_entering_a_body_stops_the_run_naming_the_body() {
     let err = divergence(&thrown_blob([20.0, 0.0], body), dir.path());
     assert!(err.contains("crossed body post"), "{err}");
 }
+
+/// A body carves the fluid it covers out of the fill, and a fill row exactly half a
+/// spacing off its face is kept on both sides alike: a 0.1 x 0.05 m block centred in a
+/// 0.4 m tank, its faces midway between rows, takes out exactly its own 10 x 5 particles,
+/// and what is left is mirror-symmetric about the block's centre line.
+#[test]
+fn a_body_carves_its_own_cells_out_of_the_fill_symmetrically() {
+    let text = "version: 1
+name: carve
+dimension: 2
+resolution: { dp: 0.01 }
+time: { end: 0.01 }
+walls:
+  - { type: tank, min: [0, 0], max: [0.4, 0.3] }
+bodies:
+  - { name: block, shape: box, size: [0.1, 0.05], position: [0.2, 0.105], mass: 1, motion: fixed }
+fluid_regions:
+  - { shape: rectangle, min: [0, 0], max: [0.4, 0.2] }
+";
+    let scene = seawall_case::parse_str(text, "carve.yaml", &[])
+        .unwrap()
+        .build::<2>()
+        .unwrap();
+    let boundary = seawall_cli::run::boundary_of(&scene, &[]).unwrap();
+    let carved = seawall_cli::run::carved(&scene, &boundary);
+    assert_eq!(scene.positions.len() - carved.positions.len(), 10 * 5);
+    let key = |p: &[f64; 2]| ((p[0] * 1e3).round() as i64, (p[1] * 1e3).round() as i64);
+    let left: std::collections::BTreeSet<_> = carved.positions.iter().map(key).collect();
+    let mirrored: std::collections::BTreeSet<_> = carved
+        .positions
+        .iter()
+        .map(|p| key(&[0.4 - p[0], p[1]]))
+        .collect();
+    assert_eq!(left, mirrored);
+}

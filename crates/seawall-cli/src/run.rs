@@ -197,8 +197,10 @@ where
 }
 
 /// The scene without the fluid particles that a body covers (inside it or within `dp/2`
-/// of its surface): the fill of the fluid regions ignores bodies. The scene itself where
-/// no body covers any, so that its particles are not held twice through the run.
+/// of its surface; one exactly `dp/2` off, beside a face midway between two rows of the
+/// fill, is kept on both sides alike): the fill of the fluid regions ignores bodies. The
+/// scene itself where no body covers any, so that its particles are not held twice
+/// through the run.
 pub fn carved<'a, const D: usize>(scene: &'a Scene<D>, boundary: &Boundary<D>) -> Cow<'a, Scene<D>>
 where
     Dim<D>: BodyDim<D>,
@@ -206,7 +208,7 @@ where
     if boundary.bodies.is_empty() {
         return Cow::Borrowed(scene);
     }
-    let gap = 0.5 * scene.params.dp;
+    let gap = 0.5 * scene.params.dp * (1.0 - 1e-9);
     let keep: Vec<bool> = scene
         .positions
         .iter()

@@ -3,7 +3,8 @@
 //! 7057-7075 (AHA2012).
 //!
 //! The solid behind each wall is filled, as deep as the kernel support, with particles on
-//! the fluid's lattice ([`solid_lattice`]); so is a rigid body, whose particles move with it.
+//! the fluid's lattice ([`solid_lattice`]); so is a rigid body, on a lattice of its own that
+//! fits its bounding box in whole cells, whose particles move with it.
 //! Before the wall particles act, each wall particle `w` takes the pressure of the fluid
 //! around it, extrapolated along gravity less its own acceleration `a_w` (AHA2012 eq. 27):
 //! ```text
@@ -14,16 +15,19 @@
 //! wall), then enter the fluid's momentum equation, seed eq (15), and continuity equation,
 //! seed eq (9), as neighbours:
 //! ```text
-//! dv_a/dt   += -sum_w m (P_a / rho_a^2 + P_w / rho_w^2) grad_a W_aw
+//! dv_a/dt   += -sum_w m (max(P_a, 0) / rho_a^2 + P_w / rho_w^2) grad_a W_aw
 //! drho_a/dt +=  sum_w m (v_a - v_w) . grad_a W_aw
 //! ```
 //! A body receives the opposite of the momentum term, summed over the fluid.
 //! So the wall pushes back with the fluid's own pressure, which needs no force scale, and a
 //! particle pressed into the wall compresses against it. What seawall chooses beyond AHA2012:
 //! the wall is free-slip (no viscous term between fluid and wall; AHA2012's no-slip velocity
-//! extrapolation is not built), and `P_w` is floored at zero, so that a wall next to fluid at
-//! negative Tait pressure does not pull it (AHA2012 use a positive background pressure
-//! instead, which seawall's free-surface EOS does not have).
+//! extrapolation is not built), and both `P_w` and, in its wall pairs, the fluid particle's
+//! `P_a` are floored at zero, so that a wall never pulls fluid at negative Tait pressure
+//! towards it (AHA2012 use a positive background pressure instead, which seawall's
+//! free-surface EOS does not have). Without the second floor a film at negative pressure
+//! creeps onto the wall particles and through a body's convex edge, between two of its
+//! particles (SPHERIC at dp = 0.019 m, t = 4.42 s).
 
 use std::collections::HashSet;
 
@@ -57,7 +61,8 @@ pub struct WallParticles<const D: usize> {
     grid: CellGrid<D>,
     /// Mass of a wall particle (the fluid's) [kg].
     mass: f64,
-    /// Their lattice spacing, the fluid's `dp` [m].
+    /// The fluid's `dp` [m]: the walls' lattice spacing (a body's cells are within half a
+    /// `dp` of it on each axis).
     spacing: f64,
     kernel: KernelKind,
     h: f64,
@@ -128,7 +133,13 @@ impl<const D: usize> WallParticles<D> {
         &self.n
     }
 
-    /// Their lattice spacing, the fluid's `dp` [m].
+    /// The mass of each \[kg\].
+    #[cfg(test)]
+    pub(crate) fn mass(&self) -> f64 {
+        self.mass
+    }
+
+    /// The fluid's `dp` [m], the walls' lattice spacing.
     pub fn spacing(&self) -> f64 {
         self.spacing
     }
@@ -208,6 +219,9 @@ impl<const D: usize> WallParticles<D> {
             .enumerate()
             .for_each(|(a, (acc_a, drho_a))| {
                 let (xa, va, pa, rho_a) = (fluid.x[a], fluid.v[a], fluid.p_rho2[a], fluid.rho[a]);
+                // The wall pushes and never pulls: the fluid particle's own pressure enters
+                // its wall pairs floored at zero, as the wall's does.
+                let pa_push = pa.max(0.0);
                 // The sound speed for the viscosity, once the particle has a wall neighbour.
                 let mut c_a = None;
                 let mut f = Vector::<D>::zeros();
@@ -233,7 +247,7 @@ impl<const D: usize> WallParticles<D> {
                                 }
                                 None => 0.0,
                             };
-                            f -= grad * (m * momentum_factor(pa, wp[w], pi));
+                            f -= grad * (m * momentum_factor(pa_push, wp[w], pi));
                             d += m * v_aw.dot(&grad);
                         }
                     }
@@ -744,10 +758,10 @@ mod tests {
         }
     }
 
-    /// The accelerations of a block of fluid (10 x 3 particles at rest density, zero
-    /// pressure) moving with velocity `v` just above a floor, from the floor's wall
-    /// particles with and without the wall viscosity.
-    fn floor_accelerations(v: Vector<2>) -> (Vec<Vector<2>>, Vec<Vector<2>>) {
+    /// The accelerations of a block of fluid (10 x 3 particles at rest density and pressure
+    /// `p`) moving with velocity `v` just above a floor, from the floor's wall particles
+    /// with and without the wall viscosity.
+    fn floor_accelerations(v: Vector<2>, p: f64) -> (Vec<Vector<2>>, Vec<Vector<2>>) {
         let fluid = water2();
         let dp = fluid.dp;
         let x: Vec<_> = (0..30)
@@ -755,8 +769,8 @@ mod tests {
             .collect();
         let (grid, order) = CellGrid::build(&x, 2.0 * fluid.h);
         let x: Vec<_> = order.iter().map(|&o| x[o as usize]).collect();
-        let (rho, p_rho2) = (vec![fluid.rho0; x.len()], vec![0.0; x.len()]);
-        let vs = vec![v; x.len()];
+        let p_rho2 = vec![p / (fluid.rho0 * fluid.rho0); x.len()];
+        let (rho, vs) = (vec![fluid.rho0; x.len()], vec![v; x.len()]);
         let mass = vec![fluid.rho0 * dp * dp; x.len()];
         let view = FluidView {
             x: &x,
@@ -785,9 +799,9 @@ mod tests {
     /// for an approach.
     #[test]
     fn the_wall_viscosity_damps_an_approach_and_not_a_slide() {
-        let (without, with) = floor_accelerations(Vector::<2>::new(2.0, 0.0));
+        let (without, with) = floor_accelerations(Vector::<2>::new(2.0, 0.0), 0.0);
         assert_eq!(without, with);
-        let (without, with) = floor_accelerations(Vector::<2>::new(0.0, -2.0));
+        let (without, with) = floor_accelerations(Vector::<2>::new(0.0, -2.0), 0.0);
         let mut pushed = 0;
         for (a, b) in without.iter().zip(&with) {
             if b != a {
@@ -798,5 +812,18 @@ mod tests {
         }
         // The two rows within the support of the floor's wall particles.
         assert_eq!(pushed, 20);
+    }
+
+    /// A film at rest at negative pressure (-500 Pa, more than the extrapolation's
+    /// hydrostatic part of at most rho g 2h = 255 Pa, so the wall particles' pressure is
+    /// floored at zero) on a floor is not pulled into it: the floor exerts no force at all.
+    #[test]
+    fn the_wall_does_not_pull_fluid_at_negative_pressure() {
+        let (without, with) = floor_accelerations(Vector::<2>::zeros(), -500.0);
+        assert_eq!(without, with);
+        assert!(
+            without.iter().all(|a| *a == Vector::<2>::zeros()),
+            "{without:?}"
+        );
     }
 }

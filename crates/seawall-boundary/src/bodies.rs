@@ -27,7 +27,7 @@ use std::collections::HashSet;
 
 #[cfg(test)]
 use crate::BodyShape;
-use crate::adami::{Lattice, WallParticles, for_each_index};
+use crate::adami::{WallParticles, for_each_index};
 use crate::body_shapes::{BodyDim, Outline};
 use crate::repulsive::{monaghan_kajtar_force, monaghan_kos_acceleration};
 use crate::rigid::{Kinematics, RigidBody, RigidState};
@@ -280,9 +280,9 @@ where
     }
 
     /// Whether the world point `p` has entered the body (a bounding-sphere test first): it is
-    /// inside it, and with wall particles deeper than one lattice spacing, which puts it
-    /// behind their first row (the lattice need not fit the body, so that row lies between
-    /// 0 and `dp` inside each face).
+    /// inside it, and with wall particles deeper than the fluid's `dp`, which puts it behind
+    /// their first row (half a cell, about `dp / 2`, inside a box's faces; between 0 and a
+    /// cell inside a face the cells do not fit, as a wedge's slope).
     fn holds(&self, p: &Vector<D>) -> bool {
         (p - drop::<D>(&self.rigid.state.com)).norm() <= self.radius * (1.0 + 1e-9)
             && self.contains(p)
@@ -291,37 +291,46 @@ where
             })
     }
 
-    /// Fill the body with wall particles on the walls' `lattice` (in its place at the
-    /// start), to the kernel support of `fluid` inside its surface (Adami et al. 2012, as
-    /// the walls).
-    fn fill_with_wall_particles(
-        &mut self,
-        lattice: &Lattice<D>,
-        fluid: &FluidParams<D>,
-        mass: f64,
-        viscosity: bool,
-    ) {
-        let depth = fluid.kernel.support_factor() * fluid.h;
-        let pts = self.points();
-        let (mut lo, mut hi) = (pts[0], pts[0]);
-        for p in &pts {
+    /// Fill the body with wall particles to the kernel support of `fluid` inside its
+    /// surface (Adami et al. 2012, as the walls), on a lattice of its own: its bounding box
+    /// in the body frame cut into whole cells of about the fluid's `dp` per axis, a particle
+    /// at each cell's centre. So a box's first row lies half a cell inside every face and
+    /// the wall particles' envelope (half a cell beyond them) is the box itself, wherever the
+    /// box sits on the fluid's lattice; each particle has the mass of the fluid filling its
+    /// cell (`mass` scaled by the cell's volume over `dp^D`).
+    fn fill_with_wall_particles(&mut self, fluid: &FluidParams<D>, mass: f64, viscosity: bool) {
+        let (dp, depth) = (fluid.dp, fluid.kernel.support_factor() * fluid.h);
+        let (mut lo, mut hi) = (self.local_points[0], self.local_points[0]);
+        for p in &self.local_points {
             lo = lo.inf(p);
             hi = hi.sup(p);
         }
-        let (i0, i1): ([i64; D], [i64; D]) = (
-            std::array::from_fn(|d| lattice.index(lo[d], d) - 1),
-            std::array::from_fn(|d| lattice.index(hi[d], d) + 1),
-        );
-        let (mut inside, mut normals_local) = (Vec::new(), Vec::new());
-        for_each_index(&i0, &i1, |idx| {
-            let p = lattice.point(&idx);
-            let local = self.to_local(&p);
+        let cells: [i64; D] =
+            std::array::from_fn(|d| ((hi[d] - lo[d]) / dp).round().max(1.0) as i64);
+        let size = Vector3::from_fn(|d, _| {
+            if d < D {
+                (hi[d] - lo[d]) / cells[d] as f64
+            } else {
+                0.0
+            }
+        });
+        let (mut offsets, mut normals_local) = (Vec::new(), Vec::new());
+        for_each_index(&[0; D], &cells.map(|c| c - 1), |idx| {
+            let offset = lo
+                + Vector3::from_fn(|d, _| {
+                    if d < D {
+                        (idx[d] as f64 + 0.5) * size[d]
+                    } else {
+                        0.0
+                    }
+                });
+            let local = drop::<D>(&(offset + self.local_com));
             if !<Dim<D> as BodyDim<D>>::contains(&self.solid, &local) {
                 return;
             }
             let (dist, q) = <Dim<D> as WallDim<D>>::project(&self.surface, &local);
             if dist < depth {
-                inside.push(p);
+                offsets.push(offset);
                 // The surface normal towards the fluid, in the body's frame (zero on the
                 // surface itself, where its side is not known).
                 let n = if dist > 0.0 {
@@ -332,18 +341,19 @@ where
                 normals_local.push(lift(&n));
             }
         });
+        let mass = mass * (0..D).map(|d| size[d] / dp).product::<f64>();
         let st = &self.rigid.state;
-        let to_body = st.rotation.inverse();
-        self.wall_local = inside
+        let x = offsets
             .iter()
-            .map(|p| to_body * (lift(p) - st.com))
+            .map(|o| drop::<D>(&(st.com + st.rotation * o)))
             .collect();
         let normals = normals_local
             .iter()
             .map(|n| drop::<D>(&(st.rotation * n)))
             .collect();
+        self.wall_local = offsets;
         self.wall_normal_local = normals_local;
-        self.wall_particles = Some(WallParticles::new(inside, normals, mass, fluid, viscosity));
+        self.wall_particles = Some(WallParticles::new(x, normals, mass, fluid, viscosity));
     }
 
     /// Move the wall particles of a body that moves with it: positions, velocities and
@@ -462,8 +472,8 @@ where
             }
             let mut body =
                 Body::new(spec, ds, fluid_mass, gravity).map_err(|e| format!("{name}: {e}"))?;
-            if let Some(lattice) = walls.lattice() {
-                body.fill_with_wall_particles(lattice, fluid, fluid_mass, params.wall_viscosity);
+            if walls.lattice().is_some() {
+                body.fill_with_wall_particles(fluid, fluid_mass, params.wall_viscosity);
             }
             let points = body.points();
             // A body may start against a wall it cannot move towards (a box sliding down
@@ -971,8 +981,9 @@ mod tests {
     }
 
     /// With Adami et al. walls a body is filled with wall particles to the kernel support
-    /// inside its surface, and a fluid particle has entered it only deeper than one
-    /// lattice spacing.
+    /// inside its surface, on its own lattice: the first row half a cell inside every face,
+    /// however the body sits and turns; a fluid particle has entered it only deeper than
+    /// `dp`.
     #[test]
     fn a_body_of_adami_wall_particles_is_filled_inside() {
         let tank = crate::WallSpec::Tank {
@@ -981,23 +992,45 @@ mod tests {
             open_top: true,
         };
         let walls = std::slice::from_ref(&tank);
-        let pillar = square("pillar", [0.5, 0.3], [0.0, 0.0], BodyMotion::Fixed);
-        let b = boundary(walls, &[pillar], BoundaryMethod::Adami, [0.0, -9.81]).unwrap();
-        let body = &b.bodies[0];
-        let wp = body.wall_particles.as_ref().expect("filled");
-        // The 0.1 m square (rotated): at most its area over dp^2 lattice points, all inside
-        // and within the support (2.6 dp at h = 1.3 dp, cubic spline) of its surface, which
-        // at 5 dp from the centre is nearly all of it.
-        assert!(wp.len() > 60 && wp.len() <= 100, "{}", wp.len());
-        assert!(wp.x.iter().all(|x| body.contains(x)));
-        let s = &body.rigid.state;
-        let inside = |depth: f64| {
-            drop::<2>(
-                &(s.com + s.rotation * (Vector3::new(0.05 - depth, 0.0, 0.0) - body.local_com)),
-            )
-        };
-        assert!(body.contains(&inside(0.5 * DP)) && !body.holds(&inside(0.5 * DP)));
-        assert!(body.holds(&inside(1.5 * DP)));
+        // 0.1 m (10 cells of dp) and 0.093 m (9 cells of 0.0103 m) squares, turned by
+        // 0.3 rad, their centres off the fluid's lattice.
+        for (side, cells) in [(0.1, 10), (0.093, 9)] {
+            let mut pillar = square("pillar", [0.5013, 0.3027], [0.0, 0.0], BodyMotion::Fixed);
+            pillar.shape = BodyShape::Cuboid {
+                half_extents: vec![side / 2.0; 2],
+            };
+            let b = boundary(walls, &[pillar], BoundaryMethod::Adami, [0.0, -9.81]).unwrap();
+            let body = &b.bodies[0];
+            let wp = body.wall_particles.as_ref().expect("filled");
+            // Three rings of cells lie within the support (2.6 dp) of the surface.
+            assert_eq!(
+                wp.len(),
+                cells * cells - (cells - 6) * (cells - 6),
+                "side {side}"
+            );
+            let cell = side / cells as f64;
+            let depth = |x: &Vector<2>| {
+                assert!(body.contains(x));
+                <Dim<2> as WallDim<2>>::project(&body.surface, &body.to_local(x)).0
+            };
+            let first = wp.x.iter().map(depth).fold(f64::INFINITY, f64::min);
+            assert!(
+                (first - cell / 2.0).abs() < 1e-12,
+                "side {side}: first row {first}"
+            );
+            let fluid_mass = 1000.0 * DP * DP;
+            assert!((wp.mass() - fluid_mass * (cell / DP).powi(2)).abs() < 1e-12 * fluid_mass);
+            let s = &body.rigid.state;
+            let inside = |depth: f64| {
+                drop::<2>(
+                    &(s.com
+                        + s.rotation
+                            * (Vector3::new(side / 2.0 - depth, 0.0, 0.0) - body.local_com)),
+                )
+            };
+            assert!(body.contains(&inside(0.5 * DP)) && !body.holds(&inside(0.5 * DP)));
+            assert!(body.holds(&inside(1.5 * DP)));
+        }
     }
 
     #[test]

@@ -176,8 +176,9 @@ where
     }
     if scene.boundary.method == seawall_boundary::BoundaryMethod::Adami {
         println!(
-            "boundary: Adami et al. (2012) wall particles on the fluid's lattice, to the \
-             kernel support behind the walls and inside the bodies"
+            "boundary: Adami et al. (2012) wall particles to the kernel support, behind the \
+             walls on the fluid's lattice, inside each body on its own (whole cells of about \
+             dp across its bounding box)"
         );
     } else {
         println!(

@@ -50,9 +50,11 @@ checkpoint:
   every_minutes: 10.0
 
 boundary:
-  method: monaghan_kajtar
-  spacing_ratio: 2.0
-  k: auto                   # K = g H
+  method: adami             # Adami, Hu & Adams (2012): the tank's solid and the box filled with
+                            # wall particles that take the fluid's pressure (the repulsive walls'
+                            # standoff read the draft 14 % short; README)
+  wall_viscosity: true      # seed eqs (29)-(31) between fluid and wall particles, free-slip
+  spacing_ratio: 2.0        # the box's surface particles, for its contact with the tank
 
 walls:
   - type: tank              # 2 m long, 1.5 m high, open top

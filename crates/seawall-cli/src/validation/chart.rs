@@ -247,9 +247,10 @@ fn draw_panels(
                     0 => SIM_COLOUR.stroke_width(2),
                     _ => REF_COLOURS[(i - 1) % REF_COLOURS.len()].stroke_width(1),
                 };
+                let pts: Vec<_> = pts.iter().copied().filter(|p| inside(p)).collect();
                 chart
                     .draw_series(LineSeries::new(
-                        pts.iter().copied().filter(|p| inside(p)),
+                        pixel_extremes(&pts, (x0, x1), SIZE.0 as usize),
                         style,
                     ))
                     .map_err(|e| err(&e))?
@@ -267,6 +268,36 @@ fn draw_panels(
         root.present().map_err(|e| err(&e))?;
     }
     Ok(svg)
+}
+
+/// The points of a line in x order that draw the same as all of `pts` on `columns` pixel
+/// columns across `x_range`: in each column its first, lowest, highest and last point, in
+/// their order (M4 aggregation, Jugel et al. 2014), so that a long gauge record charts in a
+/// few thousand points with every spike kept.
+fn pixel_extremes(pts: &[(f64, f64)], (x0, x1): (f64, f64), columns: usize) -> Vec<(f64, f64)> {
+    let column = |x: f64| ((x - x0) / (x1 - x0) * columns as f64).floor() as i64;
+    let mut out = Vec::new();
+    for run in pts.chunk_by(|a, b| column(a.0) == column(b.0)) {
+        let (mut lo, mut hi) = (0, 0);
+        for (i, p) in run.iter().enumerate() {
+            if p.1 < run[lo].1 {
+                lo = i;
+            }
+            if p.1 > run[hi].1 {
+                hi = i;
+            }
+        }
+        let mut keep = [0, lo, hi, run.len() - 1];
+        keep.sort_unstable();
+        let mut last = None;
+        for i in keep {
+            if last != Some(i) {
+                out.push(run[i]);
+                last = Some(i);
+            }
+        }
+    }
+    out
 }
 
 /// Colour of series `i` of [`log_log_chart`]: the simulation's colour, then the reference
@@ -507,6 +538,37 @@ mod tests {
             .collect();
         assert!(leftovers.is_empty(), "{leftovers:?}");
         fs::remove_dir_all(&dir).unwrap();
+    }
+
+    /// A record of 60 000 samples over 300 columns charts in at most 4 points per column,
+    /// with its spikes, its ends and its order kept.
+    #[test]
+    fn a_long_line_keeps_each_columns_extremes_in_order() {
+        let pts: Vec<(f64, f64)> = (0..60_000)
+            .map(|i| {
+                let t = i as f64 * 1e-4;
+                let spike = if i == 31_234 {
+                    50.0
+                } else if i == 777 {
+                    -20.0
+                } else {
+                    0.0
+                };
+                (t, (7.0 * t).sin() + spike)
+            })
+            .collect();
+        let out = pixel_extremes(&pts, (0.0, 6.0), 300);
+        assert!(
+            out.len() <= 4 * 300 && out.len() >= 2 * 300,
+            "{}",
+            out.len()
+        );
+        assert_eq!(out.first(), pts.first());
+        assert_eq!(out.last(), pts.last());
+        assert!(out.contains(&pts[31_234]) && out.contains(&pts[777]));
+        assert!(out.windows(2).all(|w| w[0].0 < w[1].0));
+        let max = |v: &[(f64, f64)]| v.iter().map(|p| p.1).fold(f64::MIN, f64::max);
+        assert_eq!(max(&out), max(&pts));
     }
 
     #[test]

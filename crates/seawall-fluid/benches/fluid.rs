@@ -114,7 +114,7 @@ fn fluid_pass<K: Kernel, const D: usize>(c: &mut Criterion, kernel_name: &str) {
     let (p, grid) = lattice::<D>(100_000, dp);
     let k = K::new(D, par.h);
     let mut out = Rates::default();
-    out.resize(p.len());
+    out.resize(p.len(), par.xsph_eps > 0.0);
     let all = rayon::current_num_threads();
     for threads in [1, all] {
         let pool = rayon::ThreadPoolBuilder::new()

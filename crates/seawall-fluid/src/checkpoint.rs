@@ -105,7 +105,12 @@ pub fn encode<const D: usize>(sim: &Simulation<D>, settings_hash: u64, extra: &[
         .for_each(|i| out.extend_from_slice(&i.to_le_bytes()));
     vectors(&mut out, &r.acc);
     scalars(&mut out, &r.drho);
-    vectors(&mut out, &r.xsph);
+    // With XSPH off there are no corrections: zeros, so that the format does not change.
+    if r.xsph.is_empty() {
+        out.resize(out.len() + p.x.len() * D * 8, 0);
+    } else {
+        vectors(&mut out, &r.xsph);
+    }
     out.extend_from_slice(&(p.alpha.len() as u64).to_le_bytes());
     scalars(&mut out, &p.alpha);
     out.extend_from_slice(&(r.switch.len() as u64).to_le_bytes());

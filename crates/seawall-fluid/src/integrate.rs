@@ -171,7 +171,7 @@ impl<const D: usize> Simulation<D> {
         if params.per_particle_alpha() {
             rates.switch = vec![Switch::START; n];
         }
-        rates.resize(n);
+        rates.resize(n, params.xsph_eps > 0.0);
         Self {
             params,
             last_good: particles.clone(),
@@ -206,7 +206,9 @@ impl<const D: usize> Simulation<D> {
     ) -> Self {
         let mut sim = Self::new(params, particles);
         sim.rates.acc = acc;
-        sim.rates.xsph = xsph;
+        if sim.params.xsph_eps > 0.0 {
+            sim.rates.xsph = xsph;
+        }
         sim.rates.drho = drho;
         sim.rates.switch = switch;
         (sim.step, sim.time, sim.dt, sim.dt_floor) = (step, time, dt, dt_floor);
@@ -331,7 +333,7 @@ impl<const D: usize> Simulation<D> {
                     if continuity {
                         rho[i] += 0.5 * dt * r.drho[first + i];
                     }
-                    x[i] += (v[i] + r.xsph[first + i]) * dt;
+                    x[i] += drift_velocity(v[i], &r.xsph, first + i) * dt;
                 }
             });
         kick_alpha(&mut self.particles.alpha, &self.rates.switch, 0.5 * dt);
@@ -428,7 +430,7 @@ impl<const D: usize> Simulation<D> {
             .zip(rho.par_iter_mut())
             .enumerate()
             .for_each(|(i, ((x, v), rho))| {
-                *x = x0[i] + (*v + r.xsph[i]) * tau;
+                *x = x0[i] + drift_velocity(*v, &r.xsph, i) * tau;
                 *v = v0[i] + r.acc[i] * tau;
                 if continuity {
                     *rho = rho0[i] + tau * r.drho[i];
@@ -512,7 +514,8 @@ impl<const D: usize> Simulation<D> {
 
     /// The fluid part of the rates (no external forces).
     fn fluid_pass(&mut self, v: &Vec<Vector<D>>, rho: &[f64], alpha: &[f64]) {
-        self.rates.resize(self.particles.len());
+        let with_xsph = self.params.xsph_eps > 0.0;
+        self.rates.resize(self.particles.len(), with_xsph);
         let p = &self.particles;
         let inp = PassInputs {
             params: &self.params,
@@ -570,6 +573,16 @@ impl<const D: usize> Simulation<D> {
             position: lift(&self.particles.x[i]),
             criterion,
         }
+    }
+}
+
+/// The velocity a particle drifts with: its own, plus its XSPH correction `xsph[i]` when
+/// XSPH is on (`xsph` is empty otherwise).
+#[inline]
+fn drift_velocity<const D: usize>(v: Vector<D>, xsph: &[Vector<D>], i: usize) -> Vector<D> {
+    match xsph.get(i) {
+        Some(dx) => v + dx,
+        None => v,
     }
 }
 
@@ -796,11 +809,13 @@ mod tests {
     }
 
     /// Removed particles take their rates with them: the others keep theirs, in order, and
-    /// the run steps on with both integrators.
+    /// the run steps on with both integrators (XSPH on, so that its corrections are kept).
     #[test]
     fn removed_particles_leave_with_their_rates() {
         for integrator in [IntegratorKind::Leapfrog, IntegratorKind::PredictorCorrector] {
-            let mut sim = Simulation::new(params::<2>(integrator), spinning_ball::<2>(0.1, 0.01));
+            let mut p = params::<2>(integrator);
+            p.xsph_eps = 0.5;
+            let mut sim = Simulation::new(p, spinning_ball::<2>(0.1, 0.01));
             sim.step(&mut NoExternalForces).unwrap();
             let n = sim.particles.len();
             let gone = [0, 5, n - 1];
@@ -808,12 +823,13 @@ mod tests {
             let ids: Vec<u32> = kept.iter().map(|&i| sim.particles.id[i]).collect();
             let acc: Vec<_> = kept.iter().map(|&i| sim.rates.acc[i]).collect();
             let drho: Vec<_> = kept.iter().map(|&i| sim.rates.drho[i]).collect();
+            let xsph: Vec<_> = kept.iter().map(|&i| sim.rates.xsph[i]).collect();
             sim.remove(&gone);
             assert_eq!(sim.particles.len(), n - 3);
             assert_eq!(sim.particles.id, ids);
             assert_eq!(sim.rates.acc, acc);
             assert_eq!(sim.rates.drho, drho);
-            assert_eq!(sim.rates.xsph.len(), n - 3);
+            assert_eq!(sim.rates.xsph, xsph);
             for _ in 0..3 {
                 sim.step(&mut NoExternalForces).unwrap();
             }

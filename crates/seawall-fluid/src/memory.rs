@@ -14,7 +14,8 @@ pub const BASELINE_BYTES: usize = 8 << 20;
 
 /// Bytes held per fluid particle in `dim` dimensions: the scene's initial positions and
 /// velocities (`16 D`), the particle fields and their copy kept as the last good state
-/// (`16 D + 20` each), the rates (`16 D + 32`), the predicted velocity and density
+/// (`16 D + 20` each), the rates (`8 D + 32`, and `8 D` more for the XSPH corrections
+/// with XSPH on), the predicted velocity and density
 /// (`8 D + 8`), the sort's order, cell keys and gather buffer (`8 D + 8`), the
 /// predictor-corrector's saved positions (`8 D`); a frame is streamed from the particles'
 /// arrays and adds nothing (but its ids, 8 bytes, when asked for). With a per-particle
@@ -27,7 +28,7 @@ pub fn bytes_per_particle<const D: usize>(params: &FluidParams<D>) -> usize {
     let (dim, integrator) = (D, params.integrator);
     let scene = 16 * dim;
     let particles = 16 * dim + 20;
-    let rates = 16 * dim + 32;
+    let rates = 8 * dim + 32 + if params.xsph_eps > 0.0 { 8 * dim } else { 0 };
     let predicted = 8 * dim + 8;
     let sort = 8 * dim + 8;
     let saved = if integrator == IntegratorKind::PredictorCorrector {

@@ -32,7 +32,7 @@ pub struct Rates<const D: usize> {
     pub acc: Vec<Vector<D>>,
     /// `d rho/dt` [kg/m^3/s] (zero with summation density).
     pub drho: Vec<f64>,
-    /// XSPH correction to `dr/dt`, already multiplied by `epsilon`.
+    /// XSPH correction to `dr/dt`, already multiplied by `epsilon`; empty with XSPH off.
     pub xsph: Vec<Vector<D>>,
     /// Largest `h |v_ab . r_ab| / (r^2 + eta^2)` over neighbours, for the time step.
     pub vis: Vec<f64>,
@@ -68,11 +68,15 @@ impl Switch {
 }
 
 impl<const D: usize> Rates<D> {
-    /// Size every array for `n` particles.
-    pub fn resize(&mut self, n: usize) {
+    /// Size every array for `n` particles, the XSPH corrections only `with_xsph`.
+    pub fn resize(&mut self, n: usize, with_xsph: bool) {
         self.acc.resize(n, Vector::zeros());
         self.drho.resize(n, 0.0);
-        self.xsph.resize(n, Vector::zeros());
+        if with_xsph {
+            self.xsph.resize(n, Vector::zeros());
+        } else {
+            self.xsph = Vec::new();
+        }
         self.vis.resize(n, 0.0);
         self.p_rho2.resize(n, 0.0);
         self.c.resize(n, 0.0);
@@ -547,14 +551,13 @@ pub fn fluid_rates<
         let ChunkOut {
             acc,
             drho,
-            xsph: dx,
+            mut xsph,
             vis,
             mut switch,
         } = o;
-        for (i, (((acc_a, drho_a), xsph_a), vis_a)) in acc
+        for (i, ((acc_a, drho_a), vis_a)) in acc
             .iter_mut()
             .zip(drho.iter_mut())
-            .zip(dx.iter_mut())
             .zip(vis.iter_mut())
             .enumerate()
         {
@@ -609,7 +612,9 @@ pub fn fluid_rates<
             }
             *acc_a = Vector::<D>::from_fn(|d, _| sums.acc[d].iter().sum::<f64>()) + g;
             *drho_a = sums.drho.iter().sum();
-            *xsph_a = Vector::<D>::from_fn(|d, _| sums.xsph[d].iter().sum::<f64>()) * eps;
+            if let Some(dx) = xsph.as_mut() {
+                dx[i] = Vector::<D>::from_fn(|d, _| sums.xsph[d].iter().sum::<f64>()) * eps;
+            }
             *vis_a = (0..LANES)
                 .map(|l| k.h * sums.vis[l] / sums.vis_den[l])
                 .fold(0.0, |m, r| if r > m { r } else { m });
@@ -645,6 +650,7 @@ pub fn fluid_rates<
         ..
     } = out;
     let switch = if ALPHA { Some(switch) } else { None };
+    let xsph = if XSPH { Some(xsph) } else { None };
     for_each_chunk(acc, drho, xsph, vis, switch, &chunk);
 }
 
@@ -698,7 +704,8 @@ fn effective_alpha<const D: usize>(
 struct ChunkOut<'a, const D: usize> {
     acc: &'a mut [Vector<D>],
     drho: &'a mut [f64],
-    xsph: &'a mut [Vector<D>],
+    /// The XSPH corrections, with XSPH on.
+    xsph: Option<&'a mut [Vector<D>]>,
     vis: &'a mut [f64],
     /// The viscosity switches, with a per-particle `alpha`.
     switch: Option<&'a mut [Switch]>,
@@ -710,24 +717,17 @@ struct ChunkOut<'a, const D: usize> {
 fn for_each_chunk<const D: usize>(
     acc: &mut [Vector<D>],
     drho: &mut [f64],
-    xsph: &mut [Vector<D>],
+    xsph: Option<&mut Vec<Vector<D>>>,
     vis: &mut [f64],
     switch: Option<&mut Vec<Switch>>,
     chunk: &(dyn Fn(&mut Candidates<D>, usize, ChunkOut<'_, D>) + Sync),
 ) {
-    let n = acc.len();
-    // The switch outputs by chunk, or nothing without a per-particle alpha.
-    let switch = match switch {
-        Some(s) => rayon::iter::Either::Left(s.par_chunks_mut(PAIR_CHUNK).map(Some)),
-        None => {
-            rayon::iter::Either::Right((0..n.div_ceil(PAIR_CHUNK)).into_par_iter().map(|_| None))
-        }
-    };
+    let chunks = acc.len().div_ceil(PAIR_CHUNK);
     acc.par_chunks_mut(PAIR_CHUNK)
         .zip(drho.par_chunks_mut(PAIR_CHUNK))
-        .zip(xsph.par_chunks_mut(PAIR_CHUNK))
+        .zip(optional_chunks(xsph, chunks))
         .zip(vis.par_chunks_mut(PAIR_CHUNK))
-        .zip(switch)
+        .zip(optional_chunks(switch, chunks))
         .enumerate()
         .for_each_init(
             Candidates::new,
@@ -742,4 +742,15 @@ fn for_each_chunk<const D: usize>(
                 chunk(cand, i * PAIR_CHUNK, out);
             },
         );
+}
+
+/// The `chunks` chunks of [`PAIR_CHUNK`] of an optional output, or as many `None`s.
+fn optional_chunks<T: Send>(
+    data: Option<&mut Vec<T>>,
+    chunks: usize,
+) -> impl IndexedParallelIterator<Item = Option<&mut [T]>> {
+    match data {
+        Some(d) => rayon::iter::Either::Left(d.par_chunks_mut(PAIR_CHUNK).map(Some)),
+        None => rayon::iter::Either::Right((0..chunks).into_par_iter().map(|_| None)),
+    }
 }

@@ -46,15 +46,17 @@ output:
 
 limits:
   density_band: 2.0
-  stop_on_penetration: true
+  stop_on_penetration: false  # count, at each frame, particles past a wall's first row of wall
+                              # particles (none in the 0-6 s run at dp = 0.019 m), not stop on one
 
 checkpoint:
   every_minutes: 10.0
 
 boundary:
-  method: monaghan_kos      # the 3D wall force (see cases/dam_break_3d.yaml)
-  spacing_ratio: 2.0
-  k: auto
+  method: adami             # Adami, Hu & Adams (2012): the tank's solid and the box filled with
+                            # wall particles that take the fluid's pressure (Monaghan & Kos forces
+                            # held the fluid off the box: P1 plateau -15 %; README)
+  wall_viscosity: true      # seed eqs (29)-(31) between fluid and wall particles, free-slip
 
 walls:
   - type: tank              # x along the tank, y across, z up; the top is open

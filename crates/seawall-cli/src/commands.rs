@@ -215,11 +215,12 @@ where
         scene.end_time / sim.dt
     );
     let mib = |b: usize| b as f64 / (1024.0 * 1024.0);
-    let checkpoint = seawall_fluid::memory::checkpoint_bytes_per_particle(D) * n;
+    let (bytes, checkpoint) = crate::records::estimate(&scene, bytes, n);
     println!(
-        "memory estimate: {:.1} MiB; {:.1} MiB while a checkpoint is written",
+        "memory estimate: {:.1} MiB at the end time (the gauges' and diagnostics' rows \
+         included); {:.1} MiB while a checkpoint is written",
         mib(bytes),
-        mib(bytes + checkpoint)
+        mib(checkpoint)
     );
     for g in &scene.gauges {
         match &g.kind {

@@ -76,6 +76,11 @@ fn columns(d: usize, bodies: bool, loops: usize) -> Vec<String> {
     cols
 }
 
+/// The number of columns of `diagnostics.csv` (see [`columns`]).
+pub fn column_count(d: usize, bodies: bool, loops: usize) -> usize {
+    columns(d, bodies, loops).len()
+}
+
 /// The bodies that the fluid, gravity and contact move.
 fn free_bodies<const D: usize>(boundary: &Boundary<D>) -> impl Iterator<Item = &Body<D>>
 where

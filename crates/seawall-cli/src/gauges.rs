@@ -61,6 +61,11 @@ pub struct SavedGauge {
     pub rows: Vec<String>,
 }
 
+/// The number of columns of a gauge's CSV.
+pub fn columns<const D: usize>(kind: &GaugeKind<D>) -> usize {
+    header(kind).split(',').count()
+}
+
 /// The CSV header of a gauge.
 fn header<const D: usize>(kind: &GaugeKind<D>) -> &'static str {
     match kind {

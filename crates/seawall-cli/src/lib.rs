@@ -14,6 +14,7 @@ pub mod floating_box;
 pub mod gauges;
 pub mod lobovsky;
 pub mod output;
+pub mod records;
 pub mod restart;
 pub mod run;
 pub mod solitary_runup;

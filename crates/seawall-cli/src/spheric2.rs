@@ -381,16 +381,14 @@ pub fn validate(
         .every_minutes
         .is_some_and(|m| report.wall_seconds + report.relaxation_seconds >= 60.0 * m)
         || policy.every_steps.is_some_and(|s| report.steps >= s);
-    let estimate = seawall_fluid::memory::estimate(
+    let particles = seawall_fluid::memory::estimate(
         &scene.params,
         report.particles,
         report.boundary_particles,
         scene.boundary.method == BoundaryMethod::Adami,
-    ) + if checkpointed {
-        seawall_fluid::memory::checkpoint_bytes_per_particle(3) * report.particles
-    } else {
-        0
-    };
+    );
+    let (end, checkpoint) = crate::records::estimate(&scene, particles, report.particles);
+    let estimate = if checkpointed { checkpoint } else { end };
     let peak_rss = peak_resident_bytes();
     let mut metrics = a.metrics(passed);
     metrics["dp_m"] = json!(scene.params.dp);

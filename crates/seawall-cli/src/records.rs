@@ -7,7 +7,9 @@
 //! --threads 1 --set time.end=6.0 [--set checkpoint.every_steps=1000]`, 2026-12-18; 7 gauges
 //! and the diagnostics, 42 000 rows): peak 18.0 MiB without a checkpoint and 30.0 MiB with
 //! them, against 12.8 and 13.4 MiB for the particles alone: 5.2 MiB for the rows, and 12
-//! MiB more while a checkpoint holds them as JSON and copies that into its buffer.
+//! MiB more while a checkpoint holds them as JSON and copies that into its buffer. The row
+//! sizes below are the text's and its `String`'s, not fitted (they give 5.2 MiB for that
+//! run); the checkpoint's factor is the measured 12 / 5.2.
 
 use seawall_boundary::BodyMotion;
 use seawall_case::Scene;

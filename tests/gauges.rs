@@ -309,7 +309,7 @@ fn a_beach_at_rest_reads_the_still_level_as_its_shoreline() {
 
 /// A fixed block 0.1 m x 0.05 m held in the middle of the same tank (its centre 0.1 m deep),
 /// with a force gauge every 1 ms.
-const BLOCK: &str = "version: 1
+pub(crate) const BLOCK: &str = "version: 1
 name: block_at_rest
 dimension: 2
 resolution: { dp: 0.01 }

@@ -681,24 +681,13 @@ fn a_particle_entering_a_body_stops_the_run_naming_the_body() {
 }
 
 /// A body carves the fluid it covers out of the fill, and a fill row exactly half a
-/// spacing off its face is kept on both sides alike: a 0.1 x 0.05 m block centred in a
-/// 0.4 m tank, its faces midway between rows, takes out exactly its own 10 x 5 particles,
-/// and what is left is mirror-symmetric about the block's centre line.
+/// spacing off its face is kept on both sides alike: the held block of the gauge tests (0.1 x
+/// 0.05 m, centred in a 0.4 m tank) set with its faces midway between rows takes out exactly
+/// its own 10 x 5 particles, and what is left is mirror-symmetric about its centre line.
 #[test]
 fn a_body_carves_its_own_cells_out_of_the_fill_symmetrically() {
-    let text = "version: 1
-name: carve
-dimension: 2
-resolution: { dp: 0.01 }
-time: { end: 0.01 }
-walls:
-  - { type: tank, min: [0, 0], max: [0.4, 0.3] }
-bodies:
-  - { name: block, shape: box, size: [0.1, 0.05], position: [0.2, 0.105], mass: 1, motion: fixed }
-fluid_regions:
-  - { shape: rectangle, min: [0, 0], max: [0.4, 0.2] }
-";
-    let scene = seawall_case::parse_str(text, "carve.yaml", &[])
+    let text = crate::gauges::BLOCK.replace("position: [0.2, 0.1]", "position: [0.2, 0.105]");
+    let scene = seawall_case::parse_str(&text, "carve.yaml", &[])
         .unwrap()
         .build::<2>()
         .unwrap();

@@ -472,7 +472,7 @@ where
             }
             let mut body =
                 Body::new(spec, ds, fluid_mass, gravity).map_err(|e| format!("{name}: {e}"))?;
-            if walls.lattice().is_some() {
+            if params.method == BoundaryMethod::Adami {
                 body.fill_with_wall_particles(fluid, fluid_mass, params.wall_viscosity);
             }
             let points = body.points();

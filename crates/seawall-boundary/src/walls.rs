@@ -136,11 +136,6 @@ where
         }
     }
 
-    /// The lattice the wall particles sit on (with the Adami et al. method only).
-    pub fn lattice(&self) -> Option<&Lattice<D>> {
-        self.lattice.as_ref()
-    }
-
     /// Whether there are no boundary particles.
     pub fn is_empty(&self) -> bool {
         self.len() == 0

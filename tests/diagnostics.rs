@@ -52,7 +52,7 @@ fn try_run_2d(text: &str) -> (tempfile::TempDir, Result<RunReport, RunError>) {
         quiet: true,
         restart: false,
     };
-    let result = run(&scene, &opts, &mut |_| {});
+    let result = run(&mut scene.clone(), &opts, &mut |_| {});
     (dir, result)
 }
 

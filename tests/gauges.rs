@@ -71,7 +71,7 @@ fn run_2d(text: &str, name: &str) -> (tempfile::TempDir, RunReport) {
         quiet: true,
         restart: false,
     };
-    let report = run(&scene, &opts, &mut |_| {}).unwrap();
+    let report = run(&mut scene.clone(), &opts, &mut |_| {}).unwrap();
     assert!(
         !dir.path().join("gauges").join("old.csv").exists(),
         "a new run leaves an earlier run's gauge file behind"
@@ -150,7 +150,7 @@ fn density_diffusion_with_the_hydrostatic_correction_keeps_a_tank_at_rest() {
             restart: false,
         };
         let mut max = 0.0f64;
-        run(&scene, &opts, &mut |sim| {
+        run(&mut scene.clone(), &opts, &mut |sim| {
             for v in &sim.particles.v {
                 max = max.max(v.norm());
             }

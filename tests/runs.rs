@@ -42,7 +42,7 @@ fn dam_break_2d_runs_to_the_end_and_no_particle_leaves_the_tank() {
     let out = tempfile::tempdir().unwrap();
     let opts = options(out.path());
     let mut lowest = f64::INFINITY;
-    let report = run(&scene, &opts, &mut |sim| {
+    let report = run(&mut scene.clone(), &opts, &mut |sim| {
         lowest = sim.particles.x.iter().map(|x| x[1]).fold(lowest, f64::min);
     })
     .expect("the coarse dam break runs");
@@ -89,7 +89,7 @@ fn dam_break_2d_with_adami_walls_runs_to_the_end_inside_the_tank() {
     .build::<2>()
     .unwrap();
     let out = tempfile::tempdir().unwrap();
-    let report = run(&scene, &options(out.path()), &mut |_| {}).expect("it runs");
+    let report = run(&mut scene.clone(), &options(out.path()), &mut |_| {}).expect("it runs");
     assert!((report.simulated_time - scene.end_time).abs() < 1e-12);
     assert_eq!(report.escaped_particles, 0);
     assert_eq!(summary(out.path())["status"], "finished");
@@ -102,7 +102,7 @@ fn dam_break_3d_runs() {
         .unwrap();
     let out = tempfile::tempdir().unwrap();
     let opts = options(out.path());
-    let report = run(&scene, &opts, &mut |_| {}).expect("the 3D dam break runs");
+    let report = run(&mut scene.clone(), &opts, &mut |_| {}).expect("the 3D dam break runs");
     assert!(report.particles > 100 && report.steps > 10);
     assert_eq!(report.escaped_particles, 0);
     assert_eq!(summary(out.path())["dimension"], 3);
@@ -119,7 +119,7 @@ fn a_diverging_run_names_particle_step_and_criterion_and_keeps_the_last_good_fra
     .unwrap();
     let out = tempfile::tempdir().unwrap();
     let opts = options(out.path());
-    let err = match run(&scene, &opts, &mut |_| {}) {
+    let err = match run(&mut scene.clone(), &opts, &mut |_| {}) {
         Err(RunError::Diverged(e)) | Err(RunError::Relaxation(e)) => e,
         other => panic!("expected a divergence, got {other:?}"),
     };
@@ -180,7 +180,7 @@ fn restarted_run_writes_the_same_frames_and_gauges(extra: &[&str]) {
     let sets = [&sets[..], extra].concat();
     let scene = case("dam_break_2d.yaml", &sets).build::<2>().unwrap();
     let (straight, split) = (tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap());
-    let full = run(&scene, &options(straight.path()), &mut |_| {}).unwrap();
+    let full = run(&mut scene.clone(), &options(straight.path()), &mut |_| {}).unwrap();
     assert!(
         full.steps > 120,
         "the test needs more than two checkpoints' worth of steps"
@@ -190,13 +190,13 @@ fn restarted_run_writes_the_same_frames_and_gauges(extra: &[&str]) {
         max_steps: Some(90),
         ..options(split.path())
     };
-    run(&scene, &first, &mut |_| {}).unwrap();
+    run(&mut scene.clone(), &first, &mut |_| {}).unwrap();
     // The checkpoint holds step 60: the restart drops the frames written after it.
     let again = RunOptions {
         restart: true,
         ..options(split.path())
     };
-    let resumed = run(&scene, &again, &mut |_| {}).unwrap();
+    let resumed = run(&mut scene.clone(), &again, &mut |_| {}).unwrap();
 
     assert_eq!(resumed.steps, full.steps);
     assert_eq!(
@@ -242,7 +242,7 @@ fn a_checkpoint_of_another_case_is_refused() {
     ];
     let scene = case("dam_break_2d.yaml", &sets).build::<2>().unwrap();
     let dir = tempfile::tempdir().unwrap();
-    run(&scene, &options(dir.path()), &mut |_| {}).unwrap();
+    run(&mut scene.clone(), &options(dir.path()), &mut |_| {}).unwrap();
     let other = case(
         "dam_break_2d.yaml",
         &["resolution.dp=0.005715", "viscosity.alpha=0.2"],
@@ -253,7 +253,7 @@ fn a_checkpoint_of_another_case_is_refused() {
         restart: true,
         ..options(dir.path())
     };
-    let err = run(&other, &again, &mut |_| {})
+    let err = run(&mut other.clone(), &again, &mut |_| {})
         .expect_err("refused")
         .to_string();
     assert!(
@@ -262,7 +262,7 @@ fn a_checkpoint_of_another_case_is_refused() {
     );
     let bytes = fs::read(dir.path().join("checkpoint")).unwrap();
     fs::write(dir.path().join("checkpoint"), &bytes[..bytes.len() / 2]).unwrap();
-    let err = run(&scene, &again, &mut |_| {})
+    let err = run(&mut scene.clone(), &again, &mut |_| {})
         .expect_err("refused")
         .to_string();
     assert!(err.contains("truncated or corrupt"), "{err}");
@@ -300,7 +300,7 @@ fn threads_write_bit_identical_frames(extra: &[&str]) {
             .num_threads(threads)
             .build()
             .unwrap();
-        pool.install(|| run(&scene, &options(dir.path()), &mut |_| {}))
+        pool.install(|| run(&mut scene.clone(), &options(dir.path()), &mut |_| {}))
             .unwrap();
     }
     let (a, b) = (frames(dirs[0].path()), frames(dirs[1].path()));
@@ -332,7 +332,7 @@ fn fluid_outside_the_tank_is_refused_before_the_run() {
     ];
     let scene = case("dam_break_2d.yaml", &sets).build::<2>().unwrap();
     let dir = tempfile::tempdir().unwrap();
-    let err = run(&scene, &options(dir.path()), &mut |_| {})
+    let err = run(&mut scene.clone(), &options(dir.path()), &mut |_| {})
         .expect_err("refused")
         .to_string();
     assert!(err.contains("start outside the tank"), "{err}");
@@ -349,7 +349,7 @@ fn adami_walls_that_would_fill_the_fluid_are_refused_before_the_run() {
     ];
     let scene = case("dam_break_2d.yaml", &sets).build::<2>().unwrap();
     let dir = tempfile::tempdir().unwrap();
-    let err = run(&scene, &options(dir.path()), &mut |_| {})
+    let err = run(&mut scene.clone(), &options(dir.path()), &mut |_| {})
         .expect_err("refused")
         .to_string();
     assert!(
@@ -367,7 +367,7 @@ fn an_output_directory_that_cannot_be_made_is_named() {
     let file = dir.path().join("a_file");
     fs::write(&file, b"not a directory").unwrap();
     let out = file.join("run");
-    let err = run(&scene, &options(&out), &mut |_| {})
+    let err = run(&mut scene.clone(), &options(&out), &mut |_| {})
         .expect_err("refused")
         .to_string();
     assert!(
@@ -395,7 +395,7 @@ fn a_disk_that_fills_up_stops_the_run_naming_the_file() {
     let scene = case("dam_break_2d.yaml", &["resolution.dp=0.005715"])
         .build::<2>()
         .unwrap();
-    let result = run(&scene, &options(&mnt), &mut |_| {});
+    let result = run(&mut scene.clone(), &options(&mnt), &mut |_| {});
     let frames_written = fs::read_dir(mnt.join("frames"))
         .map(|d| d.count())
         .unwrap_or(0);
@@ -465,7 +465,7 @@ fn a_particle_leaving_the_domain_stops_the_run_with_its_position() {
         .build::<2>()
         .unwrap();
     let dir = tempfile::tempdir().unwrap();
-    let err = match run(&scene, &options(dir.path()), &mut |_| {}) {
+    let err = match run(&mut scene.clone(), &options(dir.path()), &mut |_| {}) {
         Err(RunError::Diverged(e)) => e.to_string(),
         other => panic!("expected the run to stop, got {other:?}"),
     };
@@ -496,19 +496,19 @@ fn bodies_restart_bit_identically_and_do_not_depend_on_threads() {
             .num_threads(threads)
             .build()
             .unwrap();
-        pool.install(|| run(&scene, &options(dir.path()), &mut |_| {}))
+        pool.install(|| run(&mut scene.clone(), &options(dir.path()), &mut |_| {}))
             .unwrap();
     }
     let first = RunOptions {
         max_steps: Some(70),
         ..options(dirs[2].path())
     };
-    run(&scene, &first, &mut |_| {}).unwrap();
+    run(&mut scene.clone(), &first, &mut |_| {}).unwrap();
     let again = RunOptions {
         restart: true,
         ..options(dirs[2].path())
     };
-    run(&scene, &again, &mut |_| {}).unwrap();
+    run(&mut scene.clone(), &again, &mut |_| {}).unwrap();
     let reference = files(&dirs[0].path().join("bodies"));
     // Three bodies: a CSV, a .pvd and a .vtp per frame each.
     assert!(reference.len() > 3 * 3, "{}", reference.len());
@@ -569,7 +569,7 @@ fn a_body_that_starts_in_a_wall_is_refused_naming_it() {
         .build::<2>()
         .unwrap();
     let dir = tempfile::tempdir().unwrap();
-    let err = run(&scene, &options(dir.path()), &mut |_| {})
+    let err = run(&mut scene.clone(), &options(dir.path()), &mut |_| {})
         .expect_err("refused")
         .to_string();
     assert!(
@@ -582,7 +582,7 @@ fn a_body_that_starts_in_a_wall_is_refused_naming_it() {
     )
     .build::<2>()
     .unwrap();
-    let err = run(&scene, &options(dir.path()), &mut |_| {})
+    let err = run(&mut scene.clone(), &options(dir.path()), &mut |_| {})
         .expect_err("refused")
         .to_string();
     assert!(
@@ -598,7 +598,7 @@ fn a_solitary_wave_paddle_makes_a_wave_of_its_height() {
     // = 1.53 m/s: it passes the gauge at x = 0.6 m at t = 1.63 s.
     let scene = good_case("wave_flume_2d.yaml", &[]).build::<2>().unwrap();
     let dir = tempfile::tempdir().unwrap();
-    run(&scene, &options(dir.path()), &mut |_| {}).unwrap();
+    run(&mut scene.clone(), &options(dir.path()), &mut |_| {}).unwrap();
     let csv = fs::read_to_string(dir.path().join("gauges/eta.csv")).unwrap();
     let rows: Vec<(f64, f64)> = csv
         .lines()
@@ -644,7 +644,7 @@ fn thrown_blob(velocity: [f64; 2], extra: &str) -> seawall_case::Scene<2> {
 
 /// The run's error message, or a panic if it did not stop for a divergence.
 fn divergence(scene: &seawall_case::Scene<2>, dir: &Path) -> String {
-    match run(scene, &options(dir), &mut |_| {}) {
+    match run(&mut scene.clone(), &options(dir), &mut |_| {}) {
         Err(RunError::Diverged(e)) => e.to_string(),
         other => panic!("expected the run to stop, got {other:?}"),
     }
@@ -692,7 +692,8 @@ fn a_body_carves_its_own_cells_out_of_the_fill_symmetrically() {
         .build::<2>()
         .unwrap();
     let boundary = seawall_cli::run::boundary_of(&scene, &[]).unwrap();
-    let carved = seawall_cli::run::carved(&scene, &boundary);
+    let mut carved = scene.clone();
+    seawall_cli::run::carve(&mut carved, &boundary);
     assert_eq!(scene.positions.len() - carved.positions.len(), 10 * 5);
     let key = |p: &[f64; 2]| ((p[0] * 1e3).round() as i64, (p[1] * 1e3).round() as i64);
     let left: std::collections::BTreeSet<_> = carved.positions.iter().map(key).collect();

@@ -60,15 +60,15 @@ pub fn bench(o: &BenchOptions) -> Result<serde_json::Value, String> {
     let mut neighbours = 0.0;
     let steps = o.steps;
     let report = if o.dimension == 2 {
-        let scene = case.build::<2>().map_err(|e| e.to_string())?;
-        run(&scene, &opts, &mut |sim| {
+        let mut scene = case.build::<2>().map_err(|e| e.to_string())?;
+        run(&mut scene, &opts, &mut |sim| {
             if sim.step == steps {
                 neighbours = mean_neighbours(&sim.particles.x, sim.support());
             }
         })
     } else {
-        let scene = case.build::<3>().map_err(|e| e.to_string())?;
-        run(&scene, &opts, &mut |sim| {
+        let mut scene = case.build::<3>().map_err(|e| e.to_string())?;
+        run(&mut scene, &opts, &mut |sim| {
             if sim.step == steps {
                 neighbours = mean_neighbours(&sim.particles.x, sim.support());
             }

@@ -39,11 +39,11 @@ fn run_dim<const D: usize>(case: &Case, opts: &RunOptions) -> ExitCode
 where
     Dim<D>: BodyDim<D>,
 {
-    let scene = match case.build::<D>() {
+    let mut scene = match case.build::<D>() {
         Ok(s) => s,
         Err(e) => return case_error(&e),
     };
-    match run::run(&scene, opts, &mut |_| {}) {
+    match run::run(&mut scene, opts, &mut |_| {}) {
         Ok(r) => {
             println!(
                 "{}: {} particles ({} boundary), {} steps to t = {:.4} s in {:.2} s ({:.3e} particle-steps/s), output {:.2} s",
@@ -104,7 +104,7 @@ fn check_dim<const D: usize>(case: &Case, opts: &CheckOptions) -> ExitCode
 where
     Dim<D>: BodyDim<D>,
 {
-    let scene = match case.build::<D>() {
+    let mut scene = match case.build::<D>() {
         Ok(s) => s,
         Err(e) => return case_error(&e),
     };
@@ -116,13 +116,19 @@ where
             return ExitCode::from(2);
         }
     };
-    let scene = run::carved(&scene, &boundary);
+    run::carve(&mut scene, &boundary);
     let p = &scene.params;
     let mut sim = Simulation::new(p.clone(), particles_of(&scene));
     sim.initialise(&mut boundary);
     let n = scene.positions.len();
     let filled = scene.boundary.method == BoundaryMethod::Adami;
-    let bytes = seawall_fluid::memory::estimate(p, n, boundary.len(), filled);
+    let bytes = seawall_fluid::memory::estimate(
+        p,
+        (n, boundary.len()),
+        filled,
+        scene.relaxation.is_some(),
+        crate::output::kept_for(&scene.output_fields),
+    );
     println!("case: {} ({}D)", scene.name, D);
     println!("fluid particles: {n}");
     println!("boundary particles: {}", boundary.len());

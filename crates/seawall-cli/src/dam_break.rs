@@ -96,7 +96,7 @@ pub fn validate(
     sets.extend(overrides.iter().cloned());
     refuse_resume("dam_break_2d", "the surge front")?;
     let case = seawall_case::parse_str(CASE, FILE, &sets).map_err(|e| e.to_string())?;
-    let scene = case.build::<2>().map_err(|e| e.to_string())?;
+    let mut scene = case.build::<2>().map_err(|e| e.to_string())?;
     let mut front = FrontTracker::new(&scene);
     let opts = RunOptions {
         out: out.to_path_buf(),
@@ -104,7 +104,7 @@ pub fn validate(
         quiet,
         restart: false,
     };
-    let report = run(&scene, &opts, &mut |sim| front.sample(sim)).map_err(|e| e.to_string())?;
+    let report = run(&mut scene, &opts, &mut |sim| front.sample(sim)).map_err(|e| e.to_string())?;
 
     let mm = Series::parse(
         "martin_moyce_1952",

@@ -186,7 +186,7 @@ impl<const D: usize> GaugeWriter<D> {
             }
             let text = |v: Option<f64>| v.map_or_else(String::new, |v| format!("{v:e}"));
             if snapshot.is_none() && !matches!(g.kind, GaugeKind::Front | GaugeKind::Force { .. }) {
-                snapshot = Some(Snapshot::new(&sim.particles, &sim.params));
+                snapshot = Some(Snapshot::of(sim));
             }
             let snap = || {
                 snapshot

@@ -1,6 +1,5 @@
 //! One run of a scene: the step loop, output, progress and the summary.
 
-use std::borrow::Cow;
 use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -15,7 +14,7 @@ use serde_json::json;
 use crate::body_output::{BodyWriter, restore};
 use crate::diagnostics::DiagnosticsWriter;
 use crate::gauges::GaugeWriter;
-use crate::output::{FrameWriter, write_json, write_walls};
+use crate::output::{FrameWriter, kept_for, write_json, write_walls};
 use crate::restart::{Progress, checkpoint_due, checkpoint_path, settings_hash, write_checkpoint};
 
 /// Set by the Ctrl-C / SIGTERM handler of the `seawall` binary: the step loop then writes
@@ -196,17 +195,15 @@ where
     Ok(boundary)
 }
 
-/// The scene without the fluid particles that a body covers (inside it or within `dp/2`
+/// Take out of the scene the fluid particles that a body covers (inside it or within `dp/2`
 /// of its surface; one exactly `dp/2` off, beside a face midway between two rows of the
-/// fill, is kept on both sides alike): the fill of the fluid regions ignores bodies. The
-/// scene itself where no body covers any, so that its particles are not held twice
-/// through the run.
-pub fn carved<'a, const D: usize>(scene: &'a Scene<D>, boundary: &Boundary<D>) -> Cow<'a, Scene<D>>
+/// fill, is kept on both sides alike): the fill of the fluid regions ignores bodies.
+pub fn carve<const D: usize>(scene: &mut Scene<D>, boundary: &Boundary<D>)
 where
     Dim<D>: BodyDim<D>,
 {
     if boundary.bodies.is_empty() {
-        return Cow::Borrowed(scene);
+        return;
     }
     let gap = 0.5 * scene.params.dp * (1.0 - 1e-9);
     let keep: Vec<bool> = scene
@@ -217,19 +214,10 @@ where
             !boundary.bodies.iter().any(|b| b.near(&x, gap))
         })
         .collect();
-    if keep.iter().all(|&k| k) {
-        return Cow::Borrowed(scene);
+    for v in [&mut scene.positions, &mut scene.velocities] {
+        let mut k = keep.iter();
+        v.retain(|_| *k.next().unwrap_or(&true));
     }
-    let pick = |v: &[[f64; D]]| -> Vec<[f64; D]> {
-        v.iter()
-            .zip(&keep)
-            .filter_map(|(p, k)| k.then_some(*p))
-            .collect()
-    };
-    let mut out = scene.clone();
-    out.positions = pick(&scene.positions);
-    out.velocities = pick(&scene.velocities);
-    Cow::Owned(out)
 }
 
 /// The damped settling phase before t = 0 (see [`Relaxation`]): step with the walls and
@@ -237,15 +225,13 @@ where
 /// `duration`; then give every particle its initial velocity back and restart the clock.
 /// Returns the number of steps taken.
 fn relax<const D: usize>(
-    scene: &Scene<D>,
-    r: &Relaxation,
+    (r, mut boundary): (&Relaxation, Boundary<D>),
+    velocities: &[[f64; D]],
     sim: &mut Simulation<D>,
 ) -> Result<u64, RunError>
 where
     Dim<D>: BodyDim<D>,
 {
-    let p = &scene.params;
-    let mut boundary = boundary_of(scene, &r.gates)?;
     boundary.held = true;
     while sim.time < r.duration {
         if INTERRUPTED.load(Ordering::Relaxed) {
@@ -259,15 +245,17 @@ where
         sim.particles.v.iter_mut().for_each(|v| *v *= f);
     }
     let steps = sim.step;
-    let mut settled = sim.particles.clone();
+    let mut settled = std::mem::take(&mut sim.particles);
     // The variable viscosity restarts from alpha_min with the flow.
     settled.alpha.clear();
     for (v, &id) in settled.v.iter_mut().zip(&settled.id) {
-        *v = Vector::<D>::from(scene.velocities[id as usize]);
+        *v = Vector::<D>::from(velocities[id as usize]);
     }
-    let domain = sim.domain;
-    *sim = Simulation::new(p.clone(), settled);
-    sim.domain = domain;
+    let (domain, kept, params) = (sim.domain, sim.kept, sim.params.clone());
+    // The relaxation's rates are dropped before the run's are made.
+    *sim = Simulation::new(params.clone(), Particles::default());
+    *sim = Simulation::new(params, settled);
+    (sim.domain, sim.kept) = (domain, kept);
     Ok(steps)
 }
 
@@ -301,8 +289,10 @@ where
 /// Run `scene` to its end time, writing frames, walls, checkpoints and `summary.json`
 /// under `opts.out`; `probe` sees the simulation after every step (gauges, validation).
 /// With `opts.restart`, continue from `opts.out/checkpoint` instead of starting at t = 0.
+/// The scene's fluid particles move into the run: it returns the scene without them
+/// (empty `positions` and `velocities`), so that they are not held twice.
 pub fn run<const D: usize>(
-    scene: &Scene<D>,
+    scene: &mut Scene<D>,
     opts: &RunOptions,
     probe: &mut dyn FnMut(&Simulation<D>),
 ) -> Result<RunReport, RunError>
@@ -316,14 +306,15 @@ where
         ))
     })?;
     walls_of(scene)?;
-    let mut boundary = boundary_of(scene, &[])?;
-    let scene = &carved(scene, &boundary);
+    let boundary = boundary_of(scene, &[])?;
+    carve(scene, &boundary);
     let hash = settings_hash(scene);
-    let (mut sim, mut frames, mut bodies, mut gauges, mut diagnostics, mut prog) = if opts.restart {
-        resume(scene, opts, &mut boundary, hash)?
-    } else {
-        start(scene, opts, &mut boundary, probe)?
-    };
+    let (mut sim, mut boundary, mut frames, mut bodies, mut gauges, mut diagnostics, mut prog) =
+        if opts.restart {
+            resume(scene, opts, boundary, hash)?
+        } else {
+            start(scene, opts, boundary, probe)?
+        };
 
     let bar = progress_bar(opts.quiet, scene.end_time);
     let max_steps = opts.max_steps.unwrap_or(u64::MAX);
@@ -448,6 +439,7 @@ where
 /// diagnostics, and the run's bookkeeping.
 type RunState<const D: usize> = (
     Simulation<D>,
+    Boundary<D>,
     FrameWriter,
     BodyWriter,
     GaugeWriter<D>,
@@ -457,9 +449,9 @@ type RunState<const D: usize> = (
 
 /// The state of a run continued from the checkpoint in `opts.out`.
 fn resume<const D: usize>(
-    scene: &Scene<D>,
+    scene: &mut Scene<D>,
     opts: &RunOptions,
-    boundary: &mut Boundary<D>,
+    mut boundary: Boundary<D>,
     hash: u64,
 ) -> Result<RunState<D>, RunError>
 where
@@ -473,31 +465,34 @@ where
     let prog: Progress = serde_json::from_slice(&extra)
         .map_err(|e| RunError::Setup(format!("{}: bad run state: {e}", path.display())))?;
     let frames = FrameWriter::resume(&opts.out, &scene.output_fields, prog.frames.clone())?;
-    restore(boundary, &prog.bodies)
+    restore(&mut boundary, &prog.bodies)
         .map_err(|e| RunError::Setup(format!("{}: {e}", path.display())))?;
     let bodies = BodyWriter::new(
         &opts.out,
-        &body_names(boundary),
+        &body_names(&boundary),
         prog.body_rows.clone(),
         prog.body_frames.clone(),
     )?;
     let gauges = GaugeWriter::new(&opts.out, scene, Some(prog.gauges.clone()))
         .map_err(|e| RunError::Setup(format!("{}: {e}", path.display())))?;
-    let diagnostics = DiagnosticsWriter::new(&opts.out, scene, boundary, prog.diagnostics.clone())
+    let diagnostics = DiagnosticsWriter::new(&opts.out, scene, &boundary, prog.diagnostics.clone())
         .map_err(|e| RunError::Setup(format!("{}: {e}", path.display())))?;
     // Drop the rows a flush after the checkpoint wrote.
     gauges.flush()?;
     diagnostics.flush()?;
     sim.domain = Some(domain_of(scene, &boundary.walls));
-    Ok((sim, frames, bodies, gauges, diagnostics, prog))
+    sim.kept = kept_for(&scene.output_fields);
+    // The particles live in `sim` now.
+    (scene.positions, scene.velocities) = (Vec::new(), Vec::new());
+    Ok((sim, boundary, frames, bodies, gauges, diagnostics, prog))
 }
 
 /// The state of a new run at t = 0: walls written, the relaxation done, the first
 /// rates evaluated and frame 0 written.
 fn start<const D: usize>(
-    scene: &Scene<D>,
+    scene: &mut Scene<D>,
     opts: &RunOptions,
-    boundary: &mut Boundary<D>,
+    boundary: Boundary<D>,
     probe: &mut dyn FnMut(&Simulation<D>),
 ) -> Result<RunState<D>, RunError>
 where
@@ -505,11 +500,12 @@ where
 {
     let mut sim = Simulation::new(scene.params.clone(), particles_of(scene));
     sim.domain = Some(domain_of(scene, &boundary.walls));
+    sim.kept = kept_for(&scene.output_fields);
     let mut frames = FrameWriter::new(&opts.out, &scene.output_fields)?;
-    let mut bodies = BodyWriter::new(&opts.out, &body_names(boundary), Vec::new(), Vec::new())?;
+    let mut bodies = BodyWriter::new(&opts.out, &body_names(&boundary), Vec::new(), Vec::new())?;
     let mut gauges = GaugeWriter::new(&opts.out, scene, None).map_err(RunError::Setup)?;
     let mut diagnostics =
-        DiagnosticsWriter::new(&opts.out, scene, boundary, None).map_err(RunError::Setup)?;
+        DiagnosticsWriter::new(&opts.out, scene, &boundary, None).map_err(RunError::Setup)?;
     let mut prog = Progress {
         next_frame: scene.output_interval,
         ..Progress::default()
@@ -517,44 +513,58 @@ where
     let t_out = Instant::now();
     write_walls(&opts.out, boundary.walls.points())?;
     prog.output_seconds = t_out.elapsed().as_secs_f64();
-    if let Some(r) = &scene.relaxation {
-        if !opts.quiet && std::io::stderr().is_terminal() {
-            eprintln!(
-                "relaxation: the fluid settles for {:.4} s of simulated time before t = 0",
-                r.duration
-            );
-        }
-        let t0 = Instant::now();
-        match relax(scene, r, &mut sim) {
-            Ok(steps) => {
-                (prog.relaxation_steps, prog.relaxation_seconds) =
-                    (steps, t0.elapsed().as_secs_f64())
+    let mut boundary = match scene.relaxation.clone() {
+        None => boundary,
+        Some(r) => {
+            // The run's walls are built again after the relaxation, so that their wall
+            // particles are not held beside those of the walls with the gates.
+            drop(boundary);
+            let gated = boundary_of(scene, &r.gates)?;
+            // The particles live in `sim` now (the relaxation still needs their velocities).
+            scene.positions = Vec::new();
+            if !opts.quiet && std::io::stderr().is_terminal() {
+                eprintln!(
+                    "relaxation: the fluid settles for {:.4} s of simulated time before t = 0",
+                    r.duration
+                );
             }
-            Err(RunError::Relaxation(e)) => {
-                // Keep the last good state of the relaxation as frame 0 for inspection.
-                frames.write(sim.last_good(), &sim.params, 0.0)?;
-                let s = json!({"case": scene.name, "dimension": D, "status": "diverged",
-                    "error": format!("relaxation before t = 0: {e}")});
-                write_json(&opts.out.join("summary.json"), &s)?;
-                return Err(RunError::Relaxation(e));
+            let t0 = Instant::now();
+            let velocities = std::mem::take(&mut scene.velocities);
+            match relax((&r, gated), &velocities, &mut sim) {
+                Ok(steps) => {
+                    (prog.relaxation_steps, prog.relaxation_seconds) =
+                        (steps, t0.elapsed().as_secs_f64())
+                }
+                Err(RunError::Relaxation(e)) => {
+                    // Keep the last good state of the relaxation as frame 0 for inspection.
+                    frames.write(sim.last_good(), &sim.params, 0.0)?;
+                    let s = json!({"case": scene.name, "dimension": D, "status": "diverged",
+                        "error": format!("relaxation before t = 0: {e}")});
+                    write_json(&opts.out.join("summary.json"), &s)?;
+                    return Err(RunError::Relaxation(e));
+                }
+                Err(e) => return Err(e),
             }
-            Err(e) => return Err(e),
+            // The scene holds no fluid now: the walls were checked against it before.
+            boundary_of(scene, &[])?
         }
-    }
-    sim.initialise(boundary);
+    };
+    scene.velocities = Vec::new();
+    scene.positions = Vec::new();
+    sim.initialise(&mut boundary);
     // Phases count the step loop only, like `wall_seconds`.
     sim.phases = PhaseTimes::default();
     let t_out = Instant::now();
     frames.write(&sim.particles, &sim.params, 0.0)?;
-    bodies.write(boundary, 0.0)?;
+    bodies.write(&boundary, 0.0)?;
     gauges.sample(&sim, &boundary.bodies);
     gauges.flush()?;
-    diagnostics.sample(&sim, boundary);
+    diagnostics.sample(&sim, &boundary);
     diagnostics.flush()?;
     prog.output_seconds += t_out.elapsed().as_secs_f64();
     prog.escaped = boundary.penetrated(&sim.particles.x);
     probe(&sim);
-    Ok((sim, frames, bodies, gauges, diagnostics, prog))
+    Ok((sim, boundary, frames, bodies, gauges, diagnostics, prog))
 }
 
 fn body_names<const D: usize>(boundary: &Boundary<D>) -> Vec<String>

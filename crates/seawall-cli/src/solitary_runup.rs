@@ -177,7 +177,7 @@ fn run_wave(
             return;
         }
         // One snapshot of this instant serves every line sampled now.
-        let snap = Snapshot::new(&sim.particles, &sim.params);
+        let snap = Snapshot::of(sim);
         let dp = sim.params.dp;
         if zero.is_none() {
             let labs = at_lab.iter().map(|xs| surface(&snap, dp, xs)).collect();

@@ -383,9 +383,10 @@ pub fn validate(
         || policy.every_steps.is_some_and(|s| report.steps >= s);
     let particles = seawall_fluid::memory::estimate(
         &scene.params,
-        report.particles,
-        report.boundary_particles,
+        (report.particles, report.boundary_particles),
         scene.boundary.method == BoundaryMethod::Adami,
+        scene.relaxation.is_some(),
+        crate::output::kept_for(&scene.output_fields),
     );
     let (end, checkpoint) = crate::records::estimate(&scene, particles, report.particles);
     let estimate = if checkpointed { checkpoint } else { end };

@@ -192,7 +192,7 @@ struct Ended {
 /// Run `scene` into `out` (frames, summary), `probe` seeing every step; a run that
 /// diverges (also in the relaxation) is a result, any other failure an error.
 fn run_scene(
-    scene: &Scene<2>,
+    scene: &mut Scene<2>,
     out: &Path,
     probe: &mut dyn FnMut(&Simulation<2>),
 ) -> Result<Ended, String> {

@@ -44,14 +44,14 @@ where
     Dim<D>: BodyDim<D>,
 {
     let case = seawall_case::parse_str(text, file, sets).map_err(|e| e.to_string())?;
-    let scene = case.build::<D>().map_err(|e| e.to_string())?;
+    let mut scene = case.build::<D>().map_err(|e| e.to_string())?;
     let opts = RunOptions {
         out: out.to_path_buf(),
         max_steps: None,
         quiet,
         restart: RESUME.load(Ordering::Relaxed),
     };
-    let report = run(&scene, &opts, probe).map_err(|e| e.to_string())?;
+    let report = run(&mut scene, &opts, probe).map_err(|e| e.to_string())?;
     Ok((scene, report))
 }
 

@@ -89,21 +89,22 @@ pub fn lift<const D: usize>(x: &Vector<D>) -> [f64; 3] {
     r
 }
 
-/// Mean number of neighbours within `support` of each particle (itself excluded).
+/// Mean number of neighbours within `support` of each particle (itself excluded), through
+/// the sort's order without a sorted copy of `x` (`seawall bench` counts them at its last step,
+/// where a copy would be its peak of memory).
 pub fn mean_neighbours<const D: usize>(x: &[Vector<D>], support: f64) -> f64 {
     let (grid, order) = crate::grid::CellGrid::build(x, support);
-    let sorted: Vec<Vector<D>> = order.iter().map(|&o| x[o as usize]).collect();
     let s2 = support * support;
     let mut pairs = 0usize;
-    for p in &sorted {
+    for p in x {
         grid.for_each_range(p, |range| {
-            pairs += sorted[range]
+            pairs += order[range]
                 .iter()
-                .filter(|q| (*q - p).norm_squared() < s2)
+                .filter(|&&q| (x[q as usize] - p).norm_squared() < s2)
                 .count();
         });
     }
-    (pairs - sorted.len()) as f64 / sorted.len().max(1) as f64
+    (pairs - x.len()) as f64 / x.len().max(1) as f64
 }
 
 /// Why a run stopped.

@@ -110,6 +110,18 @@ impl<const D: usize> CellGrid<D> {
         self.linear(&self.coords(p))
     }
 
+    /// The grid of the points `i` with `keep[i]` (indices in the grid's order), the others
+    /// taken out: the same cells, so the kept points, in their order, are still sorted.
+    pub fn retain(&mut self, keep: &[bool]) {
+        let (mut removed, mut i) = (0, 0);
+        for start in &mut self.cell_start {
+            let end = *start as usize;
+            removed += keep[i..end].iter().filter(|&&k| !k).count() as u32;
+            i = end;
+            *start -= removed;
+        }
+    }
+
     /// Number of points the grid was built over.
     pub fn len(&self) -> usize {
         self.cell_start.last().map_or(0, |&n| n as usize)
@@ -223,9 +235,8 @@ mod tests {
     use super::*;
     use nalgebra::Vector2;
 
-    #[test]
-    fn finds_exactly_the_neighbours_within_the_cell_size() {
-        // A pseudo-random cloud; compare against brute force.
+    /// A pseudo-random cloud of 500 points in 3 x 2.
+    fn cloud() -> Vec<Vector2<f64>> {
         let mut s = 12345u64;
         let mut rnd = || {
             s = s
@@ -233,9 +244,35 @@ mod tests {
                 .wrapping_add(1442695040888963407);
             (s >> 11) as f64 / (1u64 << 53) as f64
         };
-        let x: Vec<Vector2<f64>> = (0..500)
+        (0..500)
             .map(|_| Vector2::new(rnd() * 3.0, rnd() * 2.0 - 5.0))
+            .collect()
+    }
+
+    /// Taking points out of a grid leaves each kept point in its cell: the cells' ranges are
+    /// those of a count over the kept points alone, in the same cells.
+    #[test]
+    fn retain_keeps_every_kept_point_in_its_cell() {
+        let x = cloud();
+        let (mut grid, _) = CellGrid::build(&x, 0.21);
+        let cells: Vec<usize> = (0..x.len()).map(|i| grid.cell_of_point(i)).collect();
+        let keep: Vec<bool> = (0..x.len()).map(|i| i % 7 != 3 && i != 0).collect();
+        grid.retain(&keep);
+        let kept: Vec<usize> = cells
+            .iter()
+            .zip(&keep)
+            .filter_map(|(&c, &k)| k.then_some(c))
             .collect();
+        assert_eq!(grid.len(), kept.len());
+        for (i, &c) in kept.iter().enumerate() {
+            assert_eq!(grid.cell_of_point(i), c);
+        }
+    }
+
+    #[test]
+    fn finds_exactly_the_neighbours_within_the_cell_size() {
+        // A pseudo-random cloud; compare against brute force.
+        let x = cloud();
         let cell = 0.21;
         let (grid, order) = CellGrid::build(&x, cell);
         let sorted: Vec<_> = order.iter().map(|&o| x[o as usize]).collect();

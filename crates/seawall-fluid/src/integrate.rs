@@ -21,7 +21,7 @@ use crate::diagnostics::{Criterion, first_invalid, lift};
 use crate::dispatch::{PassInputs, fluid_pass};
 use crate::grid::CellGrid;
 use crate::kernel::{CubicSpline, Gaussian, Kernel, KernelKind, WendlandC2};
-use crate::particles::{permute, retain};
+use crate::particles::{Kept, permute, retain};
 use crate::scheme::{Rates, Switch, summation_density_pass};
 use crate::timestep::stable_dt;
 use crate::{DensityMode, FluidParams, IntegratorKind, Particles, Vector};
@@ -148,6 +148,8 @@ pub struct Simulation<const D: usize> {
     pub domain: Option<([f64; D], [f64; D])>,
     grid: CellGrid<D>,
     last_good: Particles<D>,
+    /// The fields of the last good state kept beside its positions (all by default).
+    pub kept: Kept,
     v_pred: Vec<Vector<D>>,
     rho_pred: Vec<f64>,
     /// The predicted (leapfrog) or saved (predictor-corrector) variable `alpha`.
@@ -174,7 +176,8 @@ impl<const D: usize> Simulation<D> {
         rates.resize(n, params.xsph_eps > 0.0);
         Self {
             params,
-            last_good: particles.clone(),
+            last_good: Particles::default(),
+            kept: Kept::ALL,
             particles,
             rates,
             time: 0.0,
@@ -221,7 +224,14 @@ impl<const D: usize> Simulation<D> {
         self.params.kernel.support_factor() * self.params.h
     }
 
-    /// The state before the last step (the last one that passed every check).
+    /// The cell grid of the last sort, over the particles in their storage order (valid
+    /// after [`Self::initialise`] and after every step).
+    pub(crate) fn grid(&self) -> &CellGrid<D> {
+        &self.grid
+    }
+
+    /// The state before the last step (the last one that passed every check): the positions
+    /// and the fields of [`Self::kept`], the others empty; all empty before the first step.
     pub fn last_good(&self) -> &Particles<D> {
         &self.last_good
     }
@@ -238,6 +248,7 @@ impl<const D: usize> Simulation<D> {
             keep[i] = false;
         }
         self.particles.retain(&keep);
+        self.grid.retain(&keep);
         let r = &mut self.rates;
         retain(&mut r.acc, &keep);
         retain(&mut r.drho, &keep);
@@ -285,7 +296,7 @@ impl<const D: usize> Simulation<D> {
     }
 
     fn step_inner(&mut self, ext: &mut dyn ExternalForces<D>) -> Result<(), StepError> {
-        self.last_good.copy_from(&self.particles);
+        self.last_good.copy_from(&self.particles, self.kept);
         match self.params.integrator {
             IntegratorKind::Leapfrog => self.leapfrog(ext),
             IntegratorKind::PredictorCorrector => self.predictor_corrector(ext),

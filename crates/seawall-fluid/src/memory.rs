@@ -1,32 +1,38 @@
 //! Memory estimate of a run, from the arrays kept per particle.
 //!
-//! Checked against the peak resident memory that `seawall bench --particles 400000
-//! --steps 3 --threads 1 [--dimension 3]` reports (2026-12-18, after frames were streamed
-//! to disk and the scene stopped being held twice): 2D, 399 618 fluid and 10 738 boundary
-//! particles: estimate 103.2 MiB, measured 115.8 MiB (-11 %); 3D, 400 554 and 174 928:
-//! estimate 146.6 MiB, measured 148.8 MiB (-1 %).
+//! Checked against the peak resident memory that `seawall bench --particles N --steps 3
+//! --threads 1 [--dimension 3]` reports (2026-12-18, after the scene's particles moved into
+//! the run and the last good state kept only the frame's fields): 3D, 400 554 fluid and
+//! 174 928 boundary particles, estimate 114.6 MiB against 121.7 MiB (-6 %); 997 464 and
+//! 321 133, 264.6 against 265.0 MiB (-0.2 %); 2D, 399 618 and 10 738, 80.3 against 90.2
+//! MiB (-11 %); 999 698 and 16 975, 188.3 against 221.3 MiB (-15 %: what the 2D runs hold
+//! beside these arrays was not found).
 
-use crate::{FluidParams, IntegratorKind};
+use crate::{FluidParams, IntegratorKind, Kept};
 
 /// Resident memory of the program itself with a tiny scene (`seawall bench --particles
 /// 1000`: 7.7 MB).
 pub const BASELINE_BYTES: usize = 8 << 20;
 
-/// Bytes held per fluid particle in `dim` dimensions: the scene's initial positions and
-/// velocities (`16 D`), the particle fields and their copy kept as the last good state
-/// (`16 D + 20` each), the rates (`8 D + 32`, and `8 D` more for the XSPH corrections
-/// with XSPH on), the predicted velocity and density
-/// (`8 D + 8`), the sort's order, cell keys and gather buffer (`8 D + 8`), the
-/// predictor-corrector's saved positions (`8 D`); a frame is streamed from the particles'
-/// arrays and adds nothing (but its ids, 8 bytes, when asked for). With a per-particle
-/// alpha (Balsara switch or variable alpha) the switch state and the pair alpha add 24;
-/// with variable alpha, alpha itself, its last good copy and its predicted value 24 more. (Measured on the 2D dam break at dp =
-/// 0.2 mm, 163 306 particles, 5 steps, before the frame change: both switches on raise the
-/// peak by 4.8 MiB, 31 bytes per particle, against the 48 counted here; the estimate is
-/// 111.3 MiB against a peak of 127.5 MiB, and 103.8 against 122.7 with them off.)
-pub fn bytes_per_particle<const D: usize>(params: &FluidParams<D>) -> usize {
+/// Bytes held per fluid particle in `dim` dimensions: the particle fields (`16 D + 20`) and
+/// the copy of them kept as the last good state (the positions and the fields of `kept`,
+/// [`Kept::bytes_per_particle`]), the rates (`8 D + 32`, and `8 D` more
+/// for the XSPH corrections with XSPH on), the predicted velocity and density (`8 D + 8`),
+/// the sort's order, cell keys and gather buffer (`8 D + 8`), the predictor-corrector's
+/// saved positions (`8 D`); with a `relaxation`, the initial velocities it gives back at its
+/// end (`8 D`; the scene's positions and velocities are dropped once the particles are made).
+/// A frame is streamed from the particles' arrays and adds nothing (but its ids, 8 bytes,
+/// when asked for). With a per-particle alpha (Balsara switch or variable alpha) the switch
+/// state and the pair alpha add 24; with variable alpha, alpha itself, its last good copy
+/// and its predicted value 24 more. (Measured on the 2D dam break at dp = 0.2 mm, 163 306
+/// particles, 5 steps, before the frame change: both switches on raise the peak by 4.8 MiB,
+/// 31 bytes per particle, against the 48 counted here.)
+pub fn bytes_per_particle<const D: usize>(
+    params: &FluidParams<D>,
+    relaxation: bool,
+    kept: Kept,
+) -> usize {
     let (dim, integrator) = (D, params.integrator);
-    let scene = 16 * dim;
     let particles = 16 * dim + 20;
     let rates = 8 * dim + 32 + if params.xsph_eps > 0.0 { 8 * dim } else { 0 };
     let predicted = 8 * dim + 8;
@@ -36,26 +42,29 @@ pub fn bytes_per_particle<const D: usize>(params: &FluidParams<D>) -> usize {
     } else {
         0
     };
+    let initial = if relaxation { 8 * dim } else { 0 };
     let switches = if params.per_particle_alpha() { 24 } else { 0 };
     let variable = if params.variable_alpha.is_some() {
         24
     } else {
         0
     };
-    scene + 2 * particles + rates + predicted + sort + saved + switches + variable
+    let last_good = kept.bytes_per_particle(dim, params.variable_alpha.is_some());
+    particles + last_good + rates + predicted + sort + saved + initial + switches + variable
 }
 
 /// The estimated peak resident memory of a run with `params`, `fluid` particles and
 /// `boundary` boundary particles, or wall particles where `filled` (the Adami et al.
-/// walls).
+/// walls), with or without a `relaxation`, keeping the fields `kept` of the last good state.
 pub fn estimate<const D: usize>(
     params: &FluidParams<D>,
-    fluid: usize,
-    boundary: usize,
+    (fluid, boundary): (usize, usize),
     filled: bool,
+    relaxation: bool,
+    kept: Kept,
 ) -> usize {
     BASELINE_BYTES
-        + bytes_per_particle(params) * fluid
+        + bytes_per_particle(params, relaxation, kept) * fluid
         + bytes_per_boundary_particle(D, filled) * boundary
 }
 
@@ -74,17 +83,18 @@ pub fn checkpoint_bytes_per_particle(dim: usize) -> usize {
 
 /// Bytes held per boundary particle: position, mass, the sort's buffers, and the points
 /// of `walls.vtu` padded to 3D (`16 D + 32`). A wall particle filling the solid (`filled`)
-/// also keeps its surface normal, pressure, density and sound speed (`8 D + 24`), and the
-/// walls keep about as many boundary particles on their surfaces for display, so it counts
-/// twice the first figure besides. (SPHERIC Test 2 at dp = 0.05 m, 5 280 fluid particles,
-/// `seawall validate spheric2 --quick --set time.end=0.05 --set output.interval=0.05 --set
-/// diagnostics.interval=0.05`, 2026-12-18: Monaghan & Kos walls, 15 130 boundary particles,
-/// estimate 10.8 MiB against a peak of 12.2 MiB; Adami walls, 16 332 wall particles, 12.9
-/// against 14.0 MiB.)
+/// also keeps its surface normal, pressure, density and sound speed (`8 D + 24`). (SPHERIC
+/// Test 2 at dp = 0.05 m, 5 280 fluid particles, `seawall validate spheric2 --quick --set
+/// time.end=0.05 --set output.interval=0.05 --set diagnostics.interval=0.05 --set
+/// boundary.method=M`, 2026-12-18, after the relaxation stopped holding the run's walls
+/// beside its own: Monaghan & Kos walls, 15 130 boundary particles, estimate 12.5 MiB
+/// against a peak of 12.4 MiB; Adami walls, 16 332 wall particles, peak 12.6 MiB, against
+/// 13.8 MiB when each counted twice the first figure besides, for the walls' surface
+/// particles.)
 pub fn bytes_per_boundary_particle(dim: usize, filled: bool) -> usize {
     let surface = 16 * dim + 32;
     if filled {
-        2 * surface + 8 * dim + 24
+        surface + 8 * dim + 24
     } else {
         surface
     }

@@ -46,15 +46,16 @@ impl<const D: usize> Particles<D> {
         self.x.is_empty()
     }
 
-    /// Make `self` a copy of `other`, each field copied by chunks in parallel (the step
-    /// keeps the last good state this way; `clone_from` copies on one thread).
-    pub fn copy_from(&mut self, other: &Self) {
+    /// Make `self` a copy of the positions of `other` and of the fields `kept` names (the
+    /// others left empty), each copied by chunks in parallel (the step keeps the last good
+    /// state this way; `clone_from` copies on one thread).
+    pub fn copy_from(&mut self, other: &Self, kept: Kept) {
         copy(&mut self.x, &other.x);
-        copy(&mut self.v, &other.v);
-        copy(&mut self.rho, &other.rho);
-        copy(&mut self.mass, &other.mass);
-        copy(&mut self.id, &other.id);
-        copy(&mut self.alpha, &other.alpha);
+        copy_if(kept.velocity, &mut self.v, &other.v);
+        copy_if(kept.density, &mut self.rho, &other.rho);
+        copy_if(kept.mass, &mut self.mass, &other.mass);
+        copy_if(kept.id, &mut self.id, &other.id);
+        copy_if(kept.alpha, &mut self.alpha, &other.alpha);
     }
 
     /// Keep the particles `i` with `keep[i]`, in order (every field alike).
@@ -91,6 +92,53 @@ pub(crate) fn retain<T>(v: &mut Vec<T>, keep: &[bool]) {
     });
 }
 
+/// Which fields beside the positions a copy of the particles keeps ([`Particles::copy_from`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Kept {
+    /// [`Particles::v`].
+    pub velocity: bool,
+    /// [`Particles::rho`].
+    pub density: bool,
+    /// [`Particles::mass`].
+    pub mass: bool,
+    /// [`Particles::id`].
+    pub id: bool,
+    /// [`Particles::alpha`].
+    pub alpha: bool,
+}
+
+impl Kept {
+    /// Every field.
+    pub const ALL: Self = Self {
+        velocity: true,
+        density: true,
+        mass: true,
+        id: true,
+        alpha: true,
+    };
+
+    /// Bytes per particle of a copy in `dim` dimensions (`alpha` counted where kept and
+    /// carried: `with_alpha`).
+    pub fn bytes_per_particle(self, dim: usize, with_alpha: bool) -> usize {
+        let f = |kept: bool, bytes: usize| if kept { bytes } else { 0 };
+        8 * dim
+            + f(self.velocity, 8 * dim)
+            + f(self.density, 8)
+            + f(self.mass, 8)
+            + f(self.id, 4)
+            + f(self.alpha && with_alpha, 8)
+    }
+}
+
+/// [`copy`] where `kept`, else `dst` emptied.
+fn copy_if<T: Copy + Send + Sync>(kept: bool, dst: &mut Vec<T>, src: &[T]) {
+    if kept {
+        copy(dst, src);
+    } else {
+        *dst = Vec::new();
+    }
+}
+
 /// `dst <- src`, by chunks in parallel once `dst` has the length of `src`.
 fn copy<T: Copy + Send + Sync>(dst: &mut Vec<T>, src: &[T]) {
     use rayon::prelude::*;
@@ -113,4 +161,36 @@ pub fn permute<T: Copy + Send + Sync>(data: &mut Vec<T>, order: &[u32]) {
     }
     let out: Vec<T> = order.par_iter().map(|&o| data[o as usize]).collect();
     *data = out;
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A copy keeps the positions and the fields named, leaves the others empty, and holds
+    /// the bytes [`Kept::bytes_per_particle`] counts.
+    #[test]
+    fn a_copy_keeps_only_the_fields_named() {
+        let x: Vec<Vector<3>> = (0..5).map(|i| Vector::repeat(i as f64)).collect();
+        let v = x.iter().map(|x| x * 2.0).collect();
+        let mut all = Particles::new(x, v, 1000.0, 0.1);
+        all.alpha = vec![0.1; 5];
+        let kept = Kept {
+            velocity: false,
+            density: true,
+            mass: false,
+            id: true,
+            alpha: false,
+        };
+        let mut copy = Particles::default();
+        copy.copy_from(&all, Kept::ALL);
+        copy.copy_from(&all, kept);
+        assert_eq!(
+            (copy.x, copy.rho, copy.id),
+            (all.x.clone(), all.rho.clone(), all.id.clone())
+        );
+        assert!(copy.v.is_empty() && copy.mass.is_empty() && copy.alpha.is_empty());
+        assert_eq!(kept.bytes_per_particle(3, true), 24 + 8 + 4);
+        assert_eq!(Kept::ALL.bytes_per_particle(3, true), 16 * 3 + 20 + 8);
+    }
 }

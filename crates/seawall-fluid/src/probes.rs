@@ -5,7 +5,8 @@
 //! The functions are pure: they read particle arrays and a [`CellGrid`] built over the
 //! positions `x` **in the grid's order** with a cell size of at least the kernel support
 //! (as `CellGrid::build(&x, support)` followed by permuting every array with the order it
-//! returns; [`Snapshot`] does exactly that). Query points may lie anywhere, also outside
+//! returns; a [`Simulation`]'s particles are so sorted after every step, and [`Snapshot`]
+//! reads them in place). Query points may lie anywhere, also outside
 //! the particles' bounding box: the grid clamps such a point to its border cell, and since
 //! the grid keeps one empty cell of padding on each side, a clamped point is more than one
 //! cell size from every particle along the clamped axis, so it correctly finds no neighbour
@@ -19,9 +20,9 @@
 use crate::Vector;
 use crate::eos::tait_pressure;
 use crate::grid::CellGrid;
+use crate::integrate::Simulation;
 use crate::kernel::{CubicSpline, Gaussian, Kernel, KernelKind, WendlandC2};
 use crate::params::FluidParams;
-use crate::particles::{Particles, permute};
 
 /// The fluid fraction at which [`surface_elevation`] puts the free surface: half of the
 /// full-support value 1, which is where the Shepard sum of a fluid with a flat surface
@@ -95,11 +96,11 @@ pub fn pressure_at<K: Kernel, const D: usize>(
     x: &[Vector<D>],
     mass: &[f64],
     rho: &[f64],
-    p: &[f64],
+    p: impl Fn(usize) -> f64,
     point: &Vector<D>,
     min_fraction: f64,
 ) -> Option<f64> {
-    let (s, sp) = shepard_sums(kernel, grid, x, mass, rho, point, |b| p[b]);
+    let (s, sp) = shepard_sums(kernel, grid, x, mass, rho, point, p);
     (s > 0.0 && s >= min_fraction).then(|| sp / s)
 }
 
@@ -213,75 +214,71 @@ pub fn surface_elevation<K: Kernel, const D: usize>(
 /// Evaluates `$e` with `$k` bound to the kernel of snapshot `$s`.
 macro_rules! with_kernel {
     ($s:expr, $k:ident => $e:expr) => {
-        match $s.kernel {
+        match $s.params.kernel {
             KernelKind::CubicSpline => {
-                let $k = CubicSpline::new(D, $s.h);
+                let $k = CubicSpline::new(D, $s.params.h);
                 $e
             }
             KernelKind::WendlandC2 => {
-                let $k = WendlandC2::new(D, $s.h);
+                let $k = WendlandC2::new(D, $s.params.h);
                 $e
             }
             KernelKind::Gaussian => {
-                let $k = Gaussian::new(D, $s.h);
+                let $k = Gaussian::new(D, $s.params.h);
                 $e
             }
         }
     };
 }
 
-/// The fluid at one instant, prepared for gauges: the positions, masses, densities and
-/// Tait pressures (seed eq (35)) sorted into a [`CellGrid`] of cell size the kernel support,
-/// with the kernel of the case. The methods call [`fluid_fraction`], [`pressure_at`] and
-/// [`surface_elevation`] with that kernel.
-#[derive(Clone, Debug)]
-pub struct Snapshot<const D: usize> {
-    grid: CellGrid<D>,
-    x: Vec<Vector<D>>,
-    mass: Vec<f64>,
-    rho: Vec<f64>,
-    p: Vec<f64>,
-    kernel: KernelKind,
-    h: f64,
+/// The fluid at one instant, as gauges read it: the positions, masses and densities of a
+/// [`Simulation`]'s particles in the [`CellGrid`] of its last sort (cell size the kernel
+/// support), borrowed, not copied; pressures from the densities by the Tait equation (seed
+/// eq (35)). The methods call [`fluid_fraction`], [`pressure_at`] and
+/// [`surface_elevation`] with the case's kernel.
+#[derive(Clone, Copy, Debug)]
+pub struct Snapshot<'a, const D: usize> {
+    grid: &'a CellGrid<D>,
+    x: &'a [Vector<D>],
+    mass: &'a [f64],
+    rho: &'a [f64],
+    params: &'a FluidParams<D>,
 }
 
-impl<const D: usize> Snapshot<D> {
-    /// Copies and sorts `particles`, and evaluates their pressure with the EOS of `params`.
-    pub fn new(particles: &Particles<D>, params: &FluidParams<D>) -> Self {
-        let support = params.kernel.support_factor() * params.h;
-        let (grid, order) = CellGrid::build(&particles.x, support);
-        let (mut x, mut mass, mut rho) = (
-            particles.x.clone(),
-            particles.mass.clone(),
-            particles.rho.clone(),
+impl<'a, const D: usize> Snapshot<'a, D> {
+    /// The fluid of `sim` as its last step (or its initialisation) left it.
+    pub fn of(sim: &'a Simulation<D>) -> Self {
+        let p = &sim.particles;
+        debug_assert_eq!(
+            sim.grid().len(),
+            p.len(),
+            "particles sorted since the last change"
         );
-        permute(&mut x, &order);
-        permute(&mut mass, &order);
-        permute(&mut rho, &order);
-        let p = rho
-            .iter()
-            .map(|&r| tait_pressure(r, params.rho0, params.c0, params.gamma))
-            .collect();
         Self {
-            grid,
-            x,
-            mass,
-            rho,
-            p,
-            kernel: params.kernel,
-            h: params.h,
+            grid: sim.grid(),
+            x: &p.x,
+            mass: &p.mass,
+            rho: &p.rho,
+            params: &sim.params,
         }
+    }
+
+    /// Particle `b`'s pressure, seed eq (35).
+    fn pressure(&self, b: usize) -> f64 {
+        let p = self.params;
+        tait_pressure(self.rho[b], p.rho0, p.c0, p.gamma)
     }
 
     /// [`fluid_fraction`] with this snapshot's kernel.
     pub fn fluid_fraction(&self, point: &Vector<D>) -> f64 {
-        with_kernel!(self, k => fluid_fraction(k, &self.grid, &self.x, &self.mass, &self.rho, point))
+        with_kernel!(self, k => fluid_fraction(k, self.grid, self.x, self.mass, self.rho, point))
     }
 
     /// [`pressure_at`] with this snapshot's kernel.
     pub fn pressure_at(&self, point: &Vector<D>, min_fraction: f64) -> Option<f64> {
         let s = self;
-        with_kernel!(s, k => pressure_at(k, &s.grid, &s.x, &s.mass, &s.rho, &s.p, point, min_fraction))
+        let p = |b| s.pressure(b);
+        with_kernel!(s, k => pressure_at(k, s.grid, s.x, s.mass, s.rho, p, point, min_fraction))
     }
 
     /// Whether a fluid particle lies within `radius` of `point` (`radius` at most the
@@ -316,7 +313,7 @@ impl<const D: usize> Snapshot<D> {
         dz: f64,
     ) -> Option<f64> {
         let s = self;
-        with_kernel!(s, k => surface_elevation(k, &s.grid, &s.x, &s.mass, &s.rho, column, z_range, dz))
+        with_kernel!(s, k => surface_elevation(k, s.grid, s.x, s.mass, s.rho, column, z_range, dz))
     }
 }
 
@@ -325,6 +322,7 @@ mod tests {
     use super::*;
     use crate::eos::tait_density;
     use crate::params::{DensityMode, IntegratorKind};
+    use crate::particles::Particles;
 
     const G: f64 = 9.81;
     const RHO0: f64 = 1000.0;
@@ -333,7 +331,7 @@ mod tests {
     /// spacing `dp` (first particle `dp/2` in from each face, as the case fill does), mass
     /// `rho0 dp^D`, hydrostatic pressure `rho0 g (depth - z)` and the Tait density of that
     /// pressure (c0 = 10 sqrt(g depth), the default), so `p` is what the EOS gives back.
-    fn tank<const D: usize>(width: f64, depth: f64, dp: f64, kernel: KernelKind) -> Snapshot<D> {
+    fn tank<const D: usize>(width: f64, depth: f64, dp: f64, kernel: KernelKind) -> Tank<D> {
         let c0 = 10.0 * (G * depth).sqrt();
         let nw = (width / dp).round() as usize;
         let nd = (depth / dp).round() as usize;
@@ -376,7 +374,34 @@ mod tests {
             integrator: IntegratorKind::Leapfrog,
             density_band: 2.0,
         };
-        Snapshot::new(&particles, &params)
+        let support = params.kernel.support_factor() * params.h;
+        let (grid, order) = CellGrid::build(&particles.x, support);
+        particles.permute(&order);
+        Tank {
+            grid,
+            particles,
+            params,
+        }
+    }
+
+    /// The particles of [`tank`] sorted into their grid, as a run leaves them.
+    struct Tank<const D: usize> {
+        grid: CellGrid<D>,
+        particles: Particles<D>,
+        params: FluidParams<D>,
+    }
+
+    impl<const D: usize> Tank<D> {
+        fn snapshot(&self) -> Snapshot<'_, D> {
+            let p = &self.particles;
+            Snapshot {
+                grid: &self.grid,
+                x: &p.x,
+                mass: &p.mass,
+                rho: &p.rho,
+                params: &self.params,
+            }
+        }
     }
 
     /// A point at horizontal position `a` in every horizontal axis, height `z`.
@@ -406,7 +431,8 @@ mod tests {
     ///   below 1 % (measured: at most 0.03 %); the test also asserts 0.1 %.
     fn tank_at_rest<const D: usize>(width: f64, depth: f64, dp: f64) {
         for kernel in KERNELS {
-            let s = tank::<D>(width, depth, dp, kernel);
+            let t = tank::<D>(width, depth, dp, kernel);
+            let s = t.snapshot();
             let h = 1.3 * dp;
             let support = kernel.support_factor() * h;
             let mid = 0.5 * width;
@@ -530,7 +556,8 @@ mod tests {
         let (depth, dp) = (0.5, 0.02);
         let scale = RHO0 * G * depth;
         for kernel in KERNELS {
-            let s = tank::<2>(1.0, depth, dp, kernel);
+            let t = tank::<2>(1.0, depth, dp, kernel);
+            let s = t.snapshot();
             let n = Vector::<2>::new(1.0, 0.0);
             for (z, w) in [(0.5 * depth, 2.0 * dp), (0.3 * depth, 5.3 * dp)] {
                 let pts = panel_points(&at::<2>(0.0, z), &n, w, 0.5 * dp, 0.25 * dp);
@@ -563,7 +590,8 @@ mod tests {
     fn the_surface_is_interpolated_between_samples() {
         let (depth, dp) = (0.5, 0.02);
         for kernel in KERNELS {
-            let s = tank::<2>(1.0, depth, dp, kernel);
+            let t = tank::<2>(1.0, depth, dp, kernel);
+            let s = t.snapshot();
             for (f, tol) in [(0.25, 0.05), (0.5, 0.05), (1.0, 0.05), (2.0, 0.3)] {
                 for z0 in [0.0, 0.011, 0.029, 0.0437] {
                     let eta = s

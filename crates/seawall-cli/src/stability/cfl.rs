@@ -45,7 +45,7 @@ pub fn cfl(ctx: &Ctx) -> Result<Study, String> {
                     .parse()
                     .map_err(|e| format!("{c}: {e}"))?;
             }
-            let ended = run_scene(&scene, dir, &mut |_| {})?;
+            let ended = run_scene(&mut scene, dir, &mut |_| {})?;
             let drift = ended.summary["diagnostics"]["relative_energy_drift"].as_f64();
             Ok(Measured {
                 class: classify(&ended.error, true),

@@ -38,10 +38,10 @@ pub fn penetration(ctx: &Ctx) -> Result<Study, String> {
     let base = WALL_IMPACT.base(ctx);
     let mut measure =
         |_: (usize, usize), sets: &[String], dir: &Path| -> Result<Measured, String> {
-            let scene = WALL_IMPACT.build(&with(&base, sets))?;
+            let mut scene = WALL_IMPACT.build(&with(&base, sets))?;
             let walls = walls_of(&scene).map_err(|e| e.to_string())?;
             let mut beyond = 0usize;
-            let ended = run_scene(&scene, dir, &mut |sim| {
+            let ended = run_scene(&mut scene, dir, &mut |sim| {
                 beyond = beyond.max(walls.escaped(&sim.particles.x).len());
             })?;
             let penetrated = beyond > 0 || ended.error.is_some();

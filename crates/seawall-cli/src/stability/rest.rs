@@ -73,7 +73,7 @@ impl Rest {
         let (p, params) = (&sim.particles, &sim.params);
         let g = params.gravity[1].abs();
         let rho_g_h = params.rho0 * g * self.depth;
-        let snap = Snapshot::new(p, params);
+        let snap = Snapshot::of(sim);
         let column = Vector::<2>::new(self.x_mid, 0.0);
         let top = self.level + 0.5 * self.depth;
         let eta = snap
@@ -131,9 +131,9 @@ pub(super) fn rest_run(
     sets: &[String],
     dir: &Path,
 ) -> Result<(Ended, [Option<f64>; 4]), String> {
-    let scene = case.build(sets)?;
+    let mut scene = case.build(sets)?;
     let mut rest = Rest::new(&scene);
-    let ended = run_scene(&scene, dir, &mut |sim| rest.sample(sim))?;
+    let ended = run_scene(&mut scene, dir, &mut |sim| rest.sample(sim))?;
     Ok((ended, rest.means()))
 }
 

@@ -42,7 +42,7 @@ pub fn sound(ctx: &Ctx) -> Result<Study, String> {
     let base = DAM_BREAK.base(ctx);
     let mut measure =
         |_: (usize, usize), sets: &[String], dir: &Path| -> Result<Measured, String> {
-            let scene = DAM_BREAK.build(&with(&base, sets))?;
+            let mut scene = DAM_BREAK.build(&with(&base, sets))?;
             // The largest deviation, with its sign, the time and the place it was reached;
             // and the largest of the particles more than a kernel support off the tank's
             // floor and side walls.
@@ -50,7 +50,7 @@ pub fn sound(ctx: &Ctx) -> Result<Study, String> {
             let mut inner: f64 = 0.0;
             let (lo, hi) = tank(&scene);
             let support = scene.params.kernel.support_factor() * scene.params.h;
-            let ended = run_scene(&scene, dir, &mut |sim| {
+            let ended = run_scene(&mut scene, dir, &mut |sim| {
                 let rho0 = sim.params.rho0;
                 for (r, x) in sim.particles.rho.iter().zip(&sim.particles.x) {
                     let d = r / rho0 - 1.0;

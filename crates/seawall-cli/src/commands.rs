@@ -223,8 +223,8 @@ where
     let mib = |b: usize| b as f64 / (1024.0 * 1024.0);
     let (bytes, checkpoint) = crate::records::estimate(&scene, bytes, n);
     println!(
-        "memory estimate: {:.1} MiB at the end time (the gauges' and diagnostics' rows \
-         included); {:.1} MiB while a checkpoint is written",
+        "memory estimate: {:.1} MiB (the gauges' and diagnostics' rows of one output \
+         interval included); {:.1} MiB while a checkpoint is written",
         mib(bytes),
         mib(checkpoint)
     );

@@ -6,10 +6,9 @@
 //! Sampled at `t = 0`, at the first step at or after each multiple of `diagnostics.interval`
 //! (the row holds the time of that step), and at the last step of a run that stops without
 //! error; a run that diverges ends with the last sample before the failed step. Like the
-//! gauges, the rows are kept in memory and the CSV is rewritten whole, atomically, at each
-//! frame and when the run stops; a checkpoint carries them, so a restarted run writes the
-//! same file as an uninterrupted one, and a new run first removes the file an earlier run
-//! left.
+//! gauges', the rows reach the CSV ([`CsvLog`]) at each frame and when the run stops; a
+//! checkpoint counts them, so a restarted run cuts the file back to them and writes the same
+//! file as an uninterrupted one, and a new run first removes the file an earlier run left.
 //!
 //! Units are SI; in 2D the particle and body masses are per metre of span, and so is every
 //! column but the time (kg/m, kg/s, kg m/s, J/m). Angular momentum is about the origin, and
@@ -24,7 +23,7 @@
 //! spring.
 
 use std::io;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use seawall_boundary::{Body, BodyDim, Boundary, Dim};
 use seawall_case::Scene;
@@ -33,6 +32,8 @@ use seawall_fluid::diagnostics::{
 };
 use seawall_fluid::{Simulation, Vector};
 use serde_json::{Map, Value, json};
+
+use crate::csv_log::{CsvLog, SavedLog};
 
 /// The file name of the diagnostics in the run directory.
 pub const FILE: &str = "diagnostics.csv";
@@ -49,8 +50,8 @@ pub struct SavedDiagnostics {
     /// The energy the relative drift is measured against \[J\] (see
     /// [`reference_energy`]); set with the first row.
     pub reference_energy: f64,
-    /// The CSV rows so far.
-    pub rows: Vec<String>,
+    /// The CSV.
+    pub log: SavedLog,
 }
 
 /// The columns of `diagnostics.csv` in `d` dimensions, with the free bodies' columns when
@@ -230,7 +231,6 @@ fn number(x: f64) -> Value {
 
 /// Samples the conservation diagnostics of one run and writes `DIR/diagnostics.csv`.
 pub struct DiagnosticsWriter {
-    path: PathBuf,
     interval: f64,
     /// Whether the case has a free body (and the CSV its columns).
     bodies: bool,
@@ -238,6 +238,7 @@ pub struct DiagnosticsWriter {
     loops: Vec<Vec<u32>>,
     columns: Vec<String>,
     saved: SavedDiagnostics,
+    log: CsvLog,
 }
 
 impl DiagnosticsWriter {
@@ -255,6 +256,7 @@ impl DiagnosticsWriter {
     {
         let path = dir.join(FILE);
         let interval = scene.diagnostics_interval;
+        let fresh = saved.is_none();
         let saved = match saved {
             Some(s) if s.interval != interval => {
                 return Err(format!(
@@ -264,36 +266,38 @@ impl DiagnosticsWriter {
                 ));
             }
             Some(s) => s,
-            None => {
-                // A new run in an old run directory: the old diagnostics are not this run's
-                // (nor a temporary file a crash left).
-                for stale in [path.clone(), dir.join(format!("{FILE}.tmp"))] {
-                    if stale.exists() {
-                        std::fs::remove_file(&stale)
-                            .map_err(|e| format!("{}: {e}", stale.display()))?;
-                    }
-                }
-                SavedDiagnostics {
-                    interval,
-                    ..SavedDiagnostics::default()
-                }
-            }
+            None => SavedDiagnostics {
+                interval,
+                ..SavedDiagnostics::default()
+            },
         };
         let bodies = free_bodies(boundary).next().is_some();
         let loops = loop_particles(scene)?;
+        let columns = columns(D, bodies, loops.len());
+        let header = columns.join(",");
+        // A new run in an old run directory: the old diagnostics are not this run's.
+        let log = if fresh {
+            CsvLog::create(path, &header)
+        } else {
+            CsvLog::resume(path, &header, &saved.log)
+        }
+        .map_err(|e| e.to_string())?;
         Ok(Self {
-            path,
             interval,
             bodies,
-            columns: columns(D, bodies, loops.len()),
+            columns,
             loops,
             saved,
+            log,
         })
     }
 
-    /// The state to put in a checkpoint.
-    pub fn saved(&self) -> &SavedDiagnostics {
-        &self.saved
+    /// The state to put in a checkpoint (after a [`Self::flush`]).
+    pub fn saved(&self) -> SavedDiagnostics {
+        SavedDiagnostics {
+            log: self.log.saved(),
+            ..self.saved.clone()
+        }
     }
 
     /// Takes a sample if one is due at the simulation's time.
@@ -329,24 +333,18 @@ impl DiagnosticsWriter {
         Dim<D>: BodyDim<D>,
     {
         let v = values(sim, boundary, self.bodies, &self.loops);
-        if self.saved.rows.is_empty() {
+        if self.log.is_empty() {
             let total = v[v.len() - 1];
             self.saved.reference_energy = reference_energy(total, sim, boundary);
         }
         let fields: Vec<String> = v.iter().map(|x| format!("{x:e}")).collect();
-        self.saved.rows.push(fields.join(","));
+        self.log.push(fields.join(","));
         self.saved.last_step = Some(sim.step);
     }
 
-    /// Rewrites `diagnostics.csv` with the rows so far, atomically.
-    pub fn flush(&self) -> io::Result<()> {
-        let mut text = self.columns.join(",");
-        text.push('\n');
-        for r in &self.saved.rows {
-            text.push_str(r);
-            text.push('\n');
-        }
-        seawall_vtk::write_atomic(&self.path, text.as_bytes())
+    /// Writes the rows not yet in `diagnostics.csv`.
+    pub fn flush(&mut self) -> io::Result<()> {
+        self.log.flush()
     }
 
     /// The `diagnostics` object of `summary.json`: the first and last rows (`initial`,
@@ -354,8 +352,7 @@ impl DiagnosticsWriter {
     /// but the time), the reference energy (see [`reference_energy`]) and the drift of
     /// `total_j` relative to it; null fields when there is no row.
     pub fn summary(&self, dimension: usize) -> Value {
-        let rows = &self.saved.rows;
-        let (first, last) = match (rows.first(), rows.last()) {
+        let (first, last) = match (self.log.first(), self.log.last()) {
             (Some(a), Some(b)) => (parse_row(a), parse_row(b)),
             _ => (Vec::new(), Vec::new()),
         };
@@ -373,11 +370,11 @@ impl DiagnosticsWriter {
             Some(d) if reference > 0.0 => number(d / reference),
             _ => Value::Null,
         };
-        let some = |v: Value| if rows.is_empty() { Value::Null } else { v };
+        let some = |v: Value| if self.log.is_empty() { Value::Null } else { v };
         json!({
             "file": FILE,
             "interval_s": self.interval,
-            "samples": rows.len(),
+            "samples": self.log.len(),
             "per_metre_of_span": dimension == 2,
             "initial": some(object(&first, false)),
             "final": some(object(&last, false)),

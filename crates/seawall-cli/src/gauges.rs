@@ -4,17 +4,19 @@
 //! Each gauge is sampled at `t = 0` and then at the first step at or after each multiple
 //! of its own interval (the row holds the time of that step), independently of the frames.
 //! A sample with no value (a dry pressure point, panel or elevation line, no fluid on the floor)
-//! is a row with an empty value field, never NaN. The rows are kept in memory and every
-//! CSV is rewritten whole, atomically (temporary file and rename), when a frame is written
-//! and when the run stops, so a file on disk is complete up to the last frame.
+//! is a row with an empty value field, never NaN. The rows reach the CSVs (atomically: see
+//! [`CsvLog`]) when a frame is written and when the run stops, so a file on disk is
+//! complete up to the last frame.
 
 use std::io;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use seawall_boundary::{Body, BodyDim, Dim};
 use seawall_case::{Gauge, GaugeKind, Scene};
 use seawall_fluid::probes::{Snapshot, panel_points};
 use seawall_fluid::{Simulation, Vector};
+
+use crate::csv_log::{CsvLog, SavedLog};
 
 /// The surge front of a dam break: the largest `x` of the fluid particles within `2h` (the
 /// range of the wall force) of the floor, where the floor is the lowest particle of the
@@ -57,8 +59,8 @@ pub struct SavedGauge {
     pub spec: String,
     /// Index `k` of the next sample, due at `k * interval`.
     pub next: u64,
-    /// The CSV rows so far.
-    pub rows: Vec<String>,
+    /// Its CSV.
+    pub log: SavedLog,
 }
 
 /// The number of columns of a gauge's CSV.
@@ -81,12 +83,12 @@ fn header<const D: usize>(kind: &GaugeKind<D>) -> &'static str {
 
 /// Samples the gauges of one run and writes them under `DIR/gauges/`.
 pub struct GaugeWriter<const D: usize> {
-    dir: PathBuf,
     gauges: Vec<Gauge<D>>,
     /// The points each panel gauge reads (empty for the other gauges).
     panels: Vec<Vec<Vector<D>>>,
     front: Front,
     saved: Vec<SavedGauge>,
+    logs: Vec<CsvLog>,
 }
 
 impl<const D: usize> GaugeWriter<D> {
@@ -137,6 +139,21 @@ impl<const D: usize> GaugeWriter<D> {
         if !scene.gauges.is_empty() {
             std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
         }
+        let logs = scene
+            .gauges
+            .iter()
+            .zip(&saved)
+            .map(|(g, s)| {
+                let path = dir.join(format!("{}.csv", g.name));
+                let header = header(&g.kind);
+                if fresh_run {
+                    CsvLog::create(path, header)
+                } else {
+                    CsvLog::resume(path, header, &s.log)
+                }
+            })
+            .collect::<std::io::Result<Vec<_>>>()
+            .map_err(|e| e.to_string())?;
         let panels = scene
             .gauges
             .iter()
@@ -159,17 +176,21 @@ impl<const D: usize> GaugeWriter<D> {
             })
             .collect();
         Ok(Self {
-            dir,
             gauges: scene.gauges.clone(),
             panels,
             front: Front::new(&scene.positions, scene.params.dp),
             saved,
+            logs,
         })
     }
 
-    /// The state to put in a checkpoint.
-    pub fn saved(&self) -> &[SavedGauge] {
-        &self.saved
+    /// The state to put in a checkpoint (after a [`Self::flush`]).
+    pub fn saved(&self) -> Vec<SavedGauge> {
+        let with_log = |(s, l): (&SavedGauge, &CsvLog)| SavedGauge {
+            log: l.saved(),
+            ..s.clone()
+        };
+        self.saved.iter().zip(&self.logs).map(with_log).collect()
     }
 
     /// Takes a sample of every gauge that is due at the simulation's time; `bodies` gives
@@ -180,7 +201,8 @@ impl<const D: usize> GaugeWriter<D> {
     {
         let t = sim.time;
         let mut snapshot = None;
-        for ((g, s), points) in self.gauges.iter().zip(&mut self.saved).zip(&self.panels) {
+        let gauges = self.gauges.iter().zip(&mut self.saved).zip(&mut self.logs);
+        for (((g, s), log), points) in gauges.zip(&self.panels) {
             if t < s.next as f64 * g.interval * (1.0 - 1e-12) {
                 continue;
             }
@@ -213,8 +235,7 @@ impl<const D: usize> GaugeWriter<D> {
                     let support = sim.params.kernel.support_factor() * sim.params.h;
                     let (z, top) = shoreline(snap(), samples, *level, support);
                     // The largest run-up so far is the last field of the last row.
-                    let last_max = s
-                        .rows
+                    let last_max = log
                         .last()
                         .and_then(|r| r.rsplit(',').next())
                         .and_then(|m| m.parse::<f64>().ok());
@@ -231,25 +252,16 @@ impl<const D: usize> GaugeWriter<D> {
                     f.join(",")
                 }
             };
-            s.rows.push(format!("{t:e},{fields}"));
+            log.push(format!("{t:e},{fields}"));
             // The next multiple of the interval after t (at least the one after this).
             let after = (t * (1.0 + 1e-12) / g.interval).floor() as u64 + 1;
             s.next = after.max(s.next + 1);
         }
     }
 
-    /// Rewrites every gauge's CSV with the rows so far.
-    pub fn flush(&self) -> io::Result<()> {
-        for (g, s) in self.gauges.iter().zip(&self.saved) {
-            let mut text = String::from(header(&g.kind));
-            text.push('\n');
-            for r in &s.rows {
-                text.push_str(r);
-                text.push('\n');
-            }
-            seawall_vtk::write_atomic(&self.dir.join(format!("{}.csv", g.name)), text.as_bytes())?;
-        }
-        Ok(())
+    /// Writes the rows not yet in the gauges' CSVs.
+    pub fn flush(&mut self) -> io::Result<()> {
+        self.logs.iter_mut().try_for_each(CsvLog::flush)
     }
 }
 

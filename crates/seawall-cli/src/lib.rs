@@ -8,6 +8,7 @@ pub mod box_drop;
 pub mod box_impact;
 pub mod commands;
 pub mod costs;
+pub mod csv_log;
 pub mod dam_break;
 pub mod diagnostics;
 pub mod floating_box;

@@ -45,11 +45,11 @@ pub struct Progress {
     /// The bodies' `.pvd` entries so far.
     #[serde(default)]
     pub body_frames: Vec<Vec<(f64, String)>>,
-    /// The gauges' next sample and rows so far.
+    /// The gauges' next sample and rows so far (their number).
     #[serde(default)]
     pub gauges: Vec<SavedGauge>,
-    /// The conservation diagnostics' next sample and rows so far (none in a checkpoint
-    /// written before they existed: the rows then start at the restart).
+    /// The conservation diagnostics' next sample and rows so far (their number; none in a
+    /// checkpoint written before they existed: the rows then start at the restart).
     #[serde(default)]
     pub diagnostics: Option<SavedDiagnostics>,
 }
@@ -86,11 +86,12 @@ pub type Writers<'a, const D: usize> = (
     &'a FrameWriter,
     &'a Boundary<D>,
     &'a BodyWriter,
-    &'a GaugeWriter<D>,
-    &'a DiagnosticsWriter,
+    &'a mut GaugeWriter<D>,
+    &'a mut DiagnosticsWriter,
 );
 
-/// Write the checkpoint of the current state, atomically (temp file, fsync, rename).
+/// Write the checkpoint of the current state, atomically (temp file, fsync, rename), after
+/// the gauges' and the diagnostics' rows so far (whose number it keeps).
 pub fn write_checkpoint<const D: usize>(
     dir: &Path,
     sim: &Simulation<D>,
@@ -105,8 +106,10 @@ where
     prog.bodies = crate::body_output::save(boundary);
     prog.body_rows = bodies.rows.clone();
     prog.body_frames = bodies.entries();
-    prog.gauges = gauges.saved().to_vec();
-    prog.diagnostics = Some(diagnostics.saved().clone());
+    gauges.flush()?;
+    diagnostics.flush()?;
+    prog.gauges = gauges.saved();
+    prog.diagnostics = Some(diagnostics.saved());
     let extra = serde_json::to_vec(prog).map_err(std::io::Error::other)?;
     seawall_vtk::write_atomic(
         &checkpoint_path(dir),

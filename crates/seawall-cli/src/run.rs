@@ -330,7 +330,7 @@ where
                 &sim,
                 hash,
                 &mut prog,
-                (&frames, &boundary, &bodies, &gauges, &diagnostics),
+                (&frames, &boundary, &bodies, &mut gauges, &mut diagnostics),
             )?;
             interrupted = true;
             break;
@@ -377,7 +377,7 @@ where
                 &sim,
                 hash,
                 &mut prog,
-                (&frames, &boundary, &bodies, &gauges, &diagnostics),
+                (&frames, &boundary, &bodies, &mut gauges, &mut diagnostics),
             )?;
             prog.output_seconds += t0.elapsed().as_secs_f64();
             last_checkpoint = (sim.step, Instant::now());
@@ -477,9 +477,6 @@ where
         .map_err(|e| RunError::Setup(format!("{}: {e}", path.display())))?;
     let diagnostics = DiagnosticsWriter::new(&opts.out, scene, &boundary, prog.diagnostics.clone())
         .map_err(|e| RunError::Setup(format!("{}: {e}", path.display())))?;
-    // Drop the rows a flush after the checkpoint wrote.
-    gauges.flush()?;
-    diagnostics.flush()?;
     sim.domain = Some(domain_of(scene, &boundary.walls));
     sim.kept = kept_for(&scene.output_fields);
     // The particles live in `sim` now.

@@ -24,7 +24,7 @@ use vtkio::model::{Attributes, ByteOrder, DataSet, PolyDataPiece, Version, Verte
 mod vtu;
 
 /// Path of the temporary file used by [`write_atomic`]: `path` with ".tmp" appended.
-fn tmp_path(path: &Path) -> PathBuf {
+pub fn tmp_path(path: &Path) -> PathBuf {
     let mut s: OsString = path.as_os_str().to_owned();
     s.push(".tmp");
     PathBuf::from(s)

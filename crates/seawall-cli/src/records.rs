@@ -6,7 +6,7 @@
 //! checkpoint: SPHERIC test 2's quick case run to t = 6 s, 7 gauges and the diagnostics,
 //! 42 000 rows, peaked at 18.0 MiB without a checkpoint and 30.0 MiB with them, against 12.8
 //! and 13.4 MiB for the particles alone; the row sizes below are the ones that gave the 5.2
-//! MiB of its rows.)
+//! MiB of its rows. The same runs since: 13.0 and 13.7 MiB.)
 
 use seawall_boundary::BodyMotion;
 use seawall_case::Scene;

@@ -221,12 +221,10 @@ where
         scene.end_time / sim.dt
     );
     let mib = |b: usize| b as f64 / (1024.0 * 1024.0);
-    let (bytes, checkpoint) = crate::records::estimate(&scene, bytes, n);
     println!(
         "memory estimate: {:.1} MiB (the gauges' and diagnostics' rows of one output \
-         interval included); {:.1} MiB while a checkpoint is written",
-        mib(bytes),
-        mib(checkpoint)
+         interval included)",
+        mib(crate::records::estimate(&scene, bytes))
     );
     for g in &scene.gauges {
         match &g.kind {

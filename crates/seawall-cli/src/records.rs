@@ -38,17 +38,11 @@ pub fn bytes<const D: usize>(scene: &Scene<D>) -> usize {
     gauges + rows(scene.diagnostics_interval, columns)
 }
 
-/// The peak estimate of a run of `scene` with `fluid` particles, from `particles_bytes`
-/// (what [`seawall_fluid::memory::estimate`] gives): with the records, and while a
-/// checkpoint is written (its encoded state besides).
-pub fn estimate<const D: usize>(
-    scene: &Scene<D>,
-    particles_bytes: usize,
-    fluid: usize,
-) -> (usize, usize) {
-    let running = particles_bytes + bytes(scene);
-    let state = seawall_fluid::memory::checkpoint_bytes_per_particle(D) * fluid;
-    (running, running + state)
+/// The peak estimate of a run of `scene` from `particles_bytes` (what
+/// [`seawall_fluid::memory::estimate`] gives): with its records. (A checkpoint is streamed
+/// to its file and adds nothing.)
+pub fn estimate<const D: usize>(scene: &Scene<D>, particles_bytes: usize) -> usize {
+    particles_bytes + bytes(scene)
 }
 
 #[cfg(test)]

@@ -111,10 +111,9 @@ where
     prog.gauges = gauges.saved();
     prog.diagnostics = Some(diagnostics.saved());
     let extra = serde_json::to_vec(prog).map_err(std::io::Error::other)?;
-    seawall_vtk::write_atomic(
-        &checkpoint_path(dir),
-        &checkpoint::encode(sim, hash, &extra),
-    )?;
+    seawall_vtk::write_atomic_with(&checkpoint_path(dir), |w| {
+        checkpoint::write(w, sim, hash, &extra)
+    })?;
     Ok(())
 }
 

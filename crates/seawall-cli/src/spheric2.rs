@@ -375,12 +375,6 @@ pub fn validate(
     let a = Analysis::new(out, scene.params.dp, scene.end_time.min(WINDOW_END))?;
     a.charts(out)?;
     let passed = a.targets_met() && report.escaped_particles == 0;
-    // A run long enough to have written a checkpoint held its buffer at some point.
-    let policy = &scene.checkpoint;
-    let checkpointed = policy
-        .every_minutes
-        .is_some_and(|m| report.wall_seconds + report.relaxation_seconds >= 60.0 * m)
-        || policy.every_steps.is_some_and(|s| report.steps >= s);
     let particles = seawall_fluid::memory::estimate(
         &scene.params,
         (report.particles, report.boundary_particles),
@@ -388,8 +382,7 @@ pub fn validate(
         scene.relaxation.is_some(),
         crate::output::kept_for(&scene.output_fields),
     );
-    let (end, checkpoint) = crate::records::estimate(&scene, particles, report.particles);
-    let estimate = if checkpointed { checkpoint } else { end };
+    let estimate = crate::records::estimate(&scene, particles);
     let peak_rss = peak_resident_bytes();
     let mut metrics = a.metrics(passed);
     metrics["dp_m"] = json!(scene.params.dp);
@@ -400,13 +393,8 @@ pub fn validate(
     let mib = |b: f64| b / (1024.0 * 1024.0);
     if let Some(peak) = peak_rss {
         println!(
-            "  memory: estimate {:.1} MiB (seawall check{}), peak resident {:.1} MiB: {:+.1} %",
+            "  memory: estimate {:.1} MiB (seawall check), peak resident {:.1} MiB: {:+.1} %",
             mib(estimate as f64),
-            if checkpointed {
-                ", with a checkpoint being written"
-            } else {
-                ""
-            },
             mib(peak as f64),
             (estimate as f64 / peak as f64 - 1.0) * 100.0
         );

@@ -7,8 +7,11 @@
 //! XSPH corrections, then (since version 2) the variable viscosity `alpha` and the
 //! viscosity switches (Balsara's `f` and `d alpha/dt` per particle), each as a count `u64`
 //! (0 when the run has none) and that many values, then the caller's extra bytes
-//! (length-prefixed), then an FNV-1a checksum `u64` of everything before it. No file I/O
-//! here: the caller stores the bytes.
+//! (length-prefixed), then an FNV-1a checksum `u64` of everything before it. [`write`]
+//! streams it to the caller's writer (its file), without a copy of the state in memory;
+//! decoding reads the caller's bytes.
+
+use std::io::{self, Write};
 
 use crate::particles::Particles;
 use crate::scheme::Switch;
@@ -73,55 +76,81 @@ pub fn fnv1a_continue(h: u64, bytes: &[u8]) -> u64 {
     })
 }
 
-/// Encode `sim` with the caller's `settings_hash` and `extra` bytes.
-pub fn encode<const D: usize>(sim: &Simulation<D>, settings_hash: u64, extra: &[u8]) -> Vec<u8> {
+/// A writer that passes the bytes on and keeps their FNV-1a hash.
+struct Hashing<W> {
+    inner: W,
+    hash: u64,
+}
+
+impl<W: Write> Write for Hashing<W> {
+    fn write(&mut self, buf: &[u8]) -> io::Result<usize> {
+        let n = self.inner.write(buf)?;
+        self.hash = fnv1a_continue(self.hash, &buf[..n]);
+        Ok(n)
+    }
+
+    fn flush(&mut self) -> io::Result<()> {
+        self.inner.flush()
+    }
+}
+
+/// Write the checkpoint of `sim` with the caller's `settings_hash` and `extra` bytes to
+/// `w`, field by field (a buffered writer on the file: the state is not copied in memory).
+pub fn write<const D: usize>(
+    w: &mut impl Write,
+    sim: &Simulation<D>,
+    settings_hash: u64,
+    extra: &[u8],
+) -> io::Result<()> {
     let p = &sim.particles;
     let r = &sim.rates;
     let n = p.len();
-    let mut out = Vec::with_capacity(64 + n * (8 * (4 * D + 3) + 4) + extra.len());
-    out.extend_from_slice(MAGIC);
-    out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
-    out.extend_from_slice(&(D as u32).to_le_bytes());
-    out.extend_from_slice(&settings_hash.to_le_bytes());
-    out.extend_from_slice(&(n as u64).to_le_bytes());
-    out.extend_from_slice(&sim.step.to_le_bytes());
+    let mut out = Hashing {
+        inner: &mut *w,
+        hash: fnv1a(&[]),
+    };
+    out.write_all(MAGIC)?;
+    out.write_all(&FORMAT_VERSION.to_le_bytes())?;
+    out.write_all(&(D as u32).to_le_bytes())?;
+    out.write_all(&settings_hash.to_le_bytes())?;
+    out.write_all(&(n as u64).to_le_bytes())?;
+    out.write_all(&sim.step.to_le_bytes())?;
     for v in [sim.time, sim.dt, sim.dt_floor] {
-        out.extend_from_slice(&v.to_le_bytes());
+        out.write_all(&v.to_le_bytes())?;
     }
-    let vectors = |out: &mut Vec<u8>, a: &[Vector<D>]| {
+    let vectors = |out: &mut Hashing<_>, a: &[Vector<D>]| {
         a.iter()
             .flat_map(|v| v.iter())
-            .for_each(|c| out.extend_from_slice(&c.to_le_bytes()))
+            .try_for_each(|c| out.write_all(&c.to_le_bytes()))
     };
-    let scalars = |out: &mut Vec<u8>, a: &[f64]| {
-        a.iter()
-            .for_each(|c| out.extend_from_slice(&c.to_le_bytes()))
+    let scalars = |out: &mut Hashing<_>, a: &[f64]| {
+        a.iter().try_for_each(|c| out.write_all(&c.to_le_bytes()))
     };
-    vectors(&mut out, &p.x);
-    vectors(&mut out, &p.v);
-    scalars(&mut out, &p.rho);
-    scalars(&mut out, &p.mass);
+    vectors(&mut out, &p.x)?;
+    vectors(&mut out, &p.v)?;
+    scalars(&mut out, &p.rho)?;
+    scalars(&mut out, &p.mass)?;
     p.id.iter()
-        .for_each(|i| out.extend_from_slice(&i.to_le_bytes()));
-    vectors(&mut out, &r.acc);
-    scalars(&mut out, &r.drho);
+        .try_for_each(|i| out.write_all(&i.to_le_bytes()))?;
+    vectors(&mut out, &r.acc)?;
+    scalars(&mut out, &r.drho)?;
     // With XSPH off there are no corrections: zeros, so that the format does not change.
     if r.xsph.is_empty() {
-        out.resize(out.len() + p.x.len() * D * 8, 0);
+        let zero = 0.0f64.to_le_bytes();
+        (0..p.x.len() * D).try_for_each(|_| out.write_all(&zero))?;
     } else {
-        vectors(&mut out, &r.xsph);
+        vectors(&mut out, &r.xsph)?;
     }
-    out.extend_from_slice(&(p.alpha.len() as u64).to_le_bytes());
-    scalars(&mut out, &p.alpha);
-    out.extend_from_slice(&(r.switch.len() as u64).to_le_bytes());
+    out.write_all(&(p.alpha.len() as u64).to_le_bytes())?;
+    scalars(&mut out, &p.alpha)?;
+    out.write_all(&(r.switch.len() as u64).to_le_bytes())?;
     for s in &r.switch {
-        scalars(&mut out, &[s.balsara, s.dalpha]);
+        scalars(&mut out, &[s.balsara, s.dalpha])?;
     }
-    out.extend_from_slice(&(extra.len() as u64).to_le_bytes());
-    out.extend_from_slice(extra);
-    let sum = fnv1a(&out);
-    out.extend_from_slice(&sum.to_le_bytes());
-    out
+    out.write_all(&(extra.len() as u64).to_le_bytes())?;
+    out.write_all(extra)?;
+    let sum = out.hash;
+    w.write_all(&sum.to_le_bytes())
 }
 
 /// A cursor over the checkpoint bytes; running past the end is [`CheckpointError::Corrupt`].
@@ -266,6 +295,13 @@ pub fn decode<const D: usize>(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The checkpoint bytes of `sim`.
+    fn encode<const D: usize>(sim: &Simulation<D>, hash: u64, extra: &[u8]) -> Vec<u8> {
+        let mut bytes = Vec::new();
+        write(&mut bytes, sim, hash, extra).unwrap();
+        bytes
+    }
     use crate::NoExternalForces;
 
     fn sim() -> Simulation<2> {

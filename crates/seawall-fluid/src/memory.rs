@@ -68,19 +68,6 @@ pub fn estimate<const D: usize>(
         + bytes_per_boundary_particle(D, filled) * boundary
 }
 
-/// Bytes per fluid particle that writing a checkpoint adds while it is written: the encoded
-/// state (positions, velocities, densities, masses, ids, the last accelerations, density
-/// rates and XSPH corrections: `8 (4 D + 3) + 4`), as `seawall_fluid::checkpoint::encode`
-/// builds it. (SPHERIC Test 2 at dp = 0.019 m with Adami walls, 98 368 fluid and 94 879 wall
-/// particles, `seawall validate spheric2 --set boundary.method=adami --resume`, 2026-12-18:
-/// estimate 57.6 MiB without it and 69.2 MiB with it, against a peak of 72.7 MiB soon after
-/// the resume and 85.4 MiB over the run to 4.42 s (what grows meanwhile, the gauge and body
-/// rows kept for the checkpoint and the final charts, is not counted); the same case's first
-/// 0.002 s without the relaxation, no checkpoint: 55.8 MiB.)
-pub fn checkpoint_bytes_per_particle(dim: usize) -> usize {
-    8 * (4 * dim + 3) + 4
-}
-
 /// Bytes held per boundary particle: position, mass, the sort's buffers, and the points
 /// of `walls.vtu` padded to 3D (`16 D + 32`). A wall particle filling the solid (`filled`)
 /// also keeps its surface normal, pressure, density and sound speed (`8 D + 24`). (SPHERIC

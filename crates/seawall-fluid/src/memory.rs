@@ -5,8 +5,8 @@
 //! the run and the last good state kept only the frame's fields): 3D, 400 554 fluid and
 //! 174 928 boundary particles, estimate 114.6 MiB against 121.7 MiB (-6 %); 997 464 and
 //! 321 133, 264.6 against 265.0 MiB (-0.2 %); 2D, 399 618 and 10 738, 80.3 against 90.2
-//! MiB (-11 %); 999 698 and 16 975, 188.3 against 221.3 MiB (-15 %: what the 2D runs hold
-//! beside these arrays was not found).
+//! MiB (-11 %); 999 698 and 16 975, 188.3 against 221.3 MiB (-15 %: glibc keeps the sort's
+//! freed arrays resident; with `MALLOC_MMAP_THRESHOLD_=131072` the peak is 188.8 MiB).
 
 use crate::{FluidParams, IntegratorKind, Kept};
 
@@ -23,8 +23,8 @@ pub const BASELINE_BYTES: usize = 8 << 20;
 /// end (`8 D`; the scene's positions and velocities are dropped once the particles are made).
 /// A frame is streamed from the particles' arrays and adds nothing (but its ids, 8 bytes,
 /// when asked for). With a per-particle alpha (Balsara switch or variable alpha) the switch
-/// state and the pair alpha add 24; with variable alpha, alpha itself, its last good copy
-/// and its predicted value 24 more. (Measured on the 2D dam break at dp = 0.2 mm, 163 306
+/// state and the pair alpha add 24; with variable alpha, alpha itself and its predicted
+/// value 16 more (its last good copy is one of `kept`). (Measured on the 2D dam break at dp = 0.2 mm, 163 306
 /// particles, 5 steps, before the frame change: both switches on raise the peak by 4.8 MiB,
 /// 31 bytes per particle, against the 48 counted here.)
 pub fn bytes_per_particle<const D: usize>(
@@ -45,7 +45,7 @@ pub fn bytes_per_particle<const D: usize>(
     let initial = if relaxation { 8 * dim } else { 0 };
     let switches = if params.per_particle_alpha() { 24 } else { 0 };
     let variable = if params.variable_alpha.is_some() {
-        24
+        16
     } else {
         0
     };

@@ -5,8 +5,11 @@ use std::path::PathBuf;
 
 use serde_json::json;
 
+use seawall_boundary::{BodyDim, BoundaryMethod, Dim};
+
 use crate::dam_break;
-use crate::run::{RunOptions, run};
+use crate::output::kept_for;
+use crate::run::{RunOptions, RunReport, run};
 use seawall_fluid::diagnostics::mean_neighbours;
 
 /// The 3D dam break (a 0.2 x 0.3 x 0.4 m column), embedded like the 2D one.
@@ -57,26 +60,13 @@ pub fn bench(o: &BenchOptions) -> Result<serde_json::Value, String> {
         quiet: true,
         restart: false,
     };
-    let mut neighbours = 0.0;
-    let steps = o.steps;
     let report = if o.dimension == 2 {
-        let mut scene = case.build::<2>().map_err(|e| e.to_string())?;
-        run(&mut scene, &opts, &mut |sim| {
-            if sim.step == steps {
-                neighbours = mean_neighbours(&sim.particles.x, sim.support());
-            }
-        })
+        timed::<2>(&case, &opts)
     } else {
-        let mut scene = case.build::<3>().map_err(|e| e.to_string())?;
-        run(&mut scene, &opts, &mut |sim| {
-            if sim.step == steps {
-                neighbours = mean_neighbours(&sim.particles.x, sim.support());
-            }
-        })
-    }
-    .map_err(|e| e.to_string());
+        timed::<3>(&case, &opts)
+    };
     let _ = std::fs::remove_dir_all(&out);
-    let r = report?;
+    let (r, neighbours, estimate) = report?;
     let peak = peak_resident_bytes();
     let p = r.phases;
     Ok(json!({
@@ -91,6 +81,7 @@ pub fn bench(o: &BenchOptions) -> Result<serde_json::Value, String> {
         "pair_interactions_per_second": neighbours * r.particle_steps_per_second,
         "bytes_per_particle": peak.map(|b| b as f64 / r.particles as f64),
         "peak_resident_bytes": peak,
+        "memory_estimate_bytes": estimate,
         "threads": rayon::current_num_threads(),
         "kernel": o.kernel,
         "h_factor": o.h_factor,
@@ -103,6 +94,35 @@ pub fn bench(o: &BenchOptions) -> Result<serde_json::Value, String> {
             "output": r.output_seconds,
         },
     }))
+}
+
+/// The run of `case` to `opts.max_steps`, the mean number of neighbours at its last step,
+/// and the memory estimate of its particles and walls ([`seawall_fluid::memory::estimate`],
+/// as `seawall check` gives it less the records, which the bench hardly keeps).
+fn timed<const D: usize>(
+    case: &seawall_case::Case,
+    opts: &RunOptions,
+) -> Result<(RunReport, f64, usize), String>
+where
+    Dim<D>: BodyDim<D>,
+{
+    let mut scene = case.build::<D>().map_err(|e| e.to_string())?;
+    let steps = opts.max_steps;
+    let mut neighbours = 0.0;
+    let r = run(&mut scene, opts, &mut |sim| {
+        if Some(sim.step) == steps {
+            neighbours = mean_neighbours(&sim.particles.x, sim.support());
+        }
+    })
+    .map_err(|e| e.to_string())?;
+    let estimate = seawall_fluid::memory::estimate(
+        &scene.params,
+        (r.particles, r.boundary_particles),
+        scene.boundary.method == BoundaryMethod::Adami,
+        scene.relaxation.is_some(),
+        kept_for(&scene.output_fields),
+    );
+    Ok((r, neighbours, estimate))
 }
 
 /// Peak resident memory of this process (`VmHWM` in `/proc/self/status`), where Linux

@@ -1,7 +1,8 @@
 //! Memory estimate of a run, from the arrays kept per particle.
 //!
 //! Checked against the peak resident memory that `seawall bench --particles N --steps 3
-//! --threads 1 [--dimension 3]` reports (2026-12-18, after the scene's particles moved into
+//! --threads 1 [--dimension 3]` reports beside this estimate (`memory_estimate_bytes`;
+//! 2026-12-18, after the scene's particles moved into
 //! the run and the last good state kept only the frame's fields): 3D, 400 554 fluid and
 //! 174 928 boundary particles, estimate 114.6 MiB against 121.7 MiB (-6 %); 997 464 and
 //! 321 133, 264.6 against 265.0 MiB (-0.2 %); 2D, 399 618 and 10 738, 80.3 against 90.2

@@ -121,6 +121,33 @@ const LANES: usize = 8;
 /// it visits, so a task spans several cells).
 const PAIR_CHUNK: usize = 512;
 
+/// For each mask of [`LANES`] bits, the lanes whose bit is set, in order, then zeros: a
+/// block's neighbours are moved to the front of a buffer with one look-up.
+const LEFT_PACK: [[u8; LANES]; 1 << LANES] = {
+    let mut table = [[0; LANES]; 1 << LANES];
+    let mut mask = 0;
+    while mask < 1 << LANES {
+        let (mut l, mut k) = (0, 0);
+        while l < LANES {
+            if mask & (1 << l) != 0 {
+                table[mask][k] = l as u8;
+                k += 1;
+            }
+            l += 1;
+        }
+        mask += 1;
+    }
+    table
+};
+
+/// The mask of [`LANES`] flags (0 or 1, one byte per lane): bit `l` is lane `l`'s flag.
+/// One multiplication gathers the bytes' low bits into the top byte.
+#[inline(always)]
+fn lane_mask(flags: &[u8; LANES]) -> usize {
+    let flags = u64::from_le_bytes(*flags);
+    (flags.wrapping_mul(0x0102_0408_1020_4080) >> 56) as usize
+}
+
 /// A padding lane's position: far outside any support, with a finite square.
 const PAD_X: f64 = 1e12;
 
@@ -203,8 +230,12 @@ struct Candidates<const D: usize> {
     blocks: Vec<Block<D>>,
     /// One per block with a per-particle `alpha`, else empty.
     alphas: Vec<BlockAlpha>,
+    /// The candidates' coordinates, lane by lane (padding included), for the selection.
+    x: [Vec<f64>; D],
+    /// Scratch: 1 for each lane of `blocks` inside the current particle's support, else 0.
+    is_near: Vec<u8>,
     /// Scratch: the positions in `blocks` (`block * LANES + lane`) of the current
-    /// particle's neighbours, then one spare entry.
+    /// particle's neighbours, then spare entries.
     near_at: Vec<u32>,
     /// The current particle's neighbours, packed like `blocks`; the last block is padded.
     near: Vec<Block<D>>,
@@ -219,6 +250,8 @@ impl<const D: usize> Candidates<D> {
             index: Vec::new(),
             blocks: Vec::new(),
             alphas: Vec::new(),
+            x: std::array::from_fn(|_| Vec::new()),
+            is_near: Vec::new(),
             near_at: Vec::new(),
             near: Vec::new(),
             near_alphas: Vec::new(),
@@ -231,21 +264,25 @@ impl<const D: usize> Candidates<D> {
     /// neighbour is lost and the padding it adds contributes nothing.
     #[inline(always)]
     fn select_near(&mut self, xa: &Vector<D>, s2: f64, alpha: bool) {
-        self.near_at.resize(self.blocks.len() * LANES + 1, 0);
+        let len = self.blocks.len() * LANES;
+        self.near_at.resize(len + LANES, 0);
+        self.is_near.resize(len, 0);
+        let xs: [&[f64]; D] = std::array::from_fn(|d| &self.x[d][..len]);
+        for (i, is_near) in self.is_near.iter_mut().enumerate() {
+            let r2 = Vector::<D>::from_fn(|d, _| xa[d] - xs[d][i]).norm_squared();
+            *is_near = u8::from(r2 < s2 && r2 > 0.0);
+        }
         let mut n = 0;
-        for (j, blk) in self.blocks.iter().enumerate() {
-            let mut r2 = [0.0; LANES];
-            for d in 0..D {
-                for (l, r2) in r2.iter_mut().enumerate() {
-                    let dx = xa[d] - blk.x[d][l];
-                    *r2 += dx * dx;
-                }
+        for (j, is_near) in self.is_near.chunks_exact(LANES).enumerate() {
+            let mask = lane_mask(is_near.try_into().expect("LANES flags"));
+            // Branch-free: the block's neighbours are written to the front of `LANES`
+            // entries at `n`, and `n` advances by their number.
+            let base = (j * LANES) as u32;
+            let lanes = &LEFT_PACK[mask];
+            for (at, &l) in self.near_at[n..n + LANES].iter_mut().zip(lanes) {
+                *at = base + u32::from(l);
             }
-            // Branch-free: every candidate is written, only a neighbour advances `n`.
-            for (l, &r2) in r2.iter().enumerate() {
-                self.near_at[n] = (j * LANES + l) as u32;
-                n += usize::from(r2 < s2 && r2 > 0.0);
-            }
+            n += mask.count_ones() as usize;
         }
         let blocks = n.div_ceil(LANES);
         self.near.resize(blocks, Block::PADDING);
@@ -275,7 +312,7 @@ impl<const D: usize> Candidates<D> {
         }
     }
 
-    fn pack(&mut self, grid: &CellGrid<D>, cell: usize, inp: &Inputs<D>) {
+    fn pack(&mut self, grid: &CellGrid<D>, cell: usize, inp: &Inputs<D>, select_near: bool) {
         self.cell = Some(cell);
         self.index.clear();
         grid.for_each_range_of_cell(cell, |range| {
@@ -296,6 +333,12 @@ impl<const D: usize> Candidates<D> {
                 blk.p_rho2[lane] = inp.p_rho2[b];
                 blk.c[lane] = inp.c[b];
                 blk.mass[lane] = inp.mass[b];
+            }
+        }
+        if select_near {
+            for (d, x) in self.x.iter_mut().enumerate() {
+                x.clear();
+                x.extend(self.blocks.iter().flat_map(|blk| blk.x[d]));
             }
         }
         if !inp.alpha.is_empty() {
@@ -546,6 +589,9 @@ pub fn fluid_rates<
         mass,
         alpha: if ALPHA { &out.alpha_eff } else { &[] },
     };
+    // In 3D, 16 % of the candidates are neighbours: the full terms run over the
+    // neighbours alone. In 2D (a third) the selection costs more than it saves.
+    let select_near = D == 3;
     let chunk = |cand: &mut Candidates<D>, first: usize, o: ChunkOut<'_, D>| {
         let mut cell = grid.cell_of_point(first);
         let ChunkOut {
@@ -566,7 +612,7 @@ pub fn fluid_rates<
                 cell += 1;
             }
             if cand.cell != Some(cell) {
-                cand.pack(grid, cell, &inp);
+                cand.pack(grid, cell, &inp, select_near);
             }
             let mut sums = Sums {
                 acc: [[0.0; LANES]; D],
@@ -580,9 +626,7 @@ pub fn fluid_rates<
                 curl: [[0.0; LANES]; 3],
             };
             let alpha_a = if ALPHA { inp.alpha[a] } else { 0.0 };
-            // In 3D, 16 % of the candidates are neighbours: the full terms run over the
-            // neighbours alone. In 2D (a third) the selection costs more than it saves.
-            let (blocks, alphas) = if D == 3 {
+            let (blocks, alphas) = if select_near {
                 cand.select_near(&x[a], k.s2, ALPHA);
                 (&cand.near, &cand.near_alphas)
             } else {
@@ -752,5 +796,23 @@ fn optional_chunks<T: Send>(
     match data {
         Some(d) => rayon::iter::Either::Left(d.par_chunks_mut(PAIR_CHUNK).map(Some)),
         None => rayon::iter::Either::Right((0..chunks).into_par_iter().map(|_| None)),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn lane_mask_and_left_pack_list_the_flagged_lanes_in_order() {
+        for (mask, packed) in LEFT_PACK.iter().enumerate() {
+            let flags: [u8; LANES] = std::array::from_fn(|l| u8::from(mask & (1 << l) != 0));
+            assert_eq!(lane_mask(&flags), mask);
+            let set: Vec<u8> = (0..LANES as u8)
+                .filter(|&l| flags[l as usize] == 1)
+                .collect();
+            assert_eq!(&packed[..set.len()], &set[..], "mask {mask:#010b}");
+            assert!(packed[set.len()..].iter().all(|&l| l == 0));
+        }
     }
 }

@@ -179,6 +179,13 @@ impl BlockAlpha {
         alpha: [0.0; LANES],
         vol: [0.0; LANES],
     };
+
+    /// Lane `l` becomes particle `b` of `inp`.
+    #[inline(always)]
+    fn set_lane<const D: usize>(&mut self, l: usize, inp: &Inputs<D>, b: usize) {
+        self.alpha[l] = inp.alpha[b];
+        self.vol[l] = inp.mass[b] / inp.rho[b];
+    }
 }
 
 impl<const D: usize> Block<D> {
@@ -191,17 +198,18 @@ impl<const D: usize> Block<D> {
         mass: [0.0; LANES],
     };
 
-    /// Lane `l` becomes a copy of lane `from_l` of `from`.
+    /// Lane `l` becomes particle `b` of `inp`.
     #[inline(always)]
-    fn copy_lane(&mut self, l: usize, from: &Self, from_l: usize) {
+    fn set_lane(&mut self, l: usize, inp: &Inputs<D>, b: usize) {
+        let (x, v) = (&inp.x[b], &inp.v[b]);
         for d in 0..D {
-            self.x[d][l] = from.x[d][from_l];
-            self.v[d][l] = from.v[d][from_l];
+            self.x[d][l] = x[d];
+            self.v[d][l] = v[d];
         }
-        self.rho[l] = from.rho[from_l];
-        self.p_rho2[l] = from.p_rho2[from_l];
-        self.c[l] = from.c[from_l];
-        self.mass[l] = from.mass[from_l];
+        self.rho[l] = inp.rho[b];
+        self.p_rho2[l] = inp.p_rho2[b];
+        self.c[l] = inp.c[b];
+        self.mass[l] = inp.mass[b];
     }
 }
 
@@ -217,12 +225,12 @@ struct Inputs<'a, const D: usize> {
     alpha: &'a [f64],
 }
 
-/// The candidate neighbours of one cell (the points of the cells around it), packed in
-/// [`Block`]s in the grid's range order; the last block is padded. In 3D, for each particle
-/// of the cell, [`Candidates::select_near`] copies the candidates inside its support into
-/// `near` (and `near_alphas`), so that the full pair terms are evaluated for neighbours
-/// only: a cell's candidates are about 6 times its particles' neighbours in 3D (3 in 2D,
-/// where the copy costs more than it saves).
+/// The candidate neighbours of one cell (the points of the cells around it), in the grid's
+/// range order, packed in [`Block`]s whose last one is padded. In 3D only their coordinates
+/// are packed, and for each particle of the cell [`Candidates::select_near`] copies the
+/// candidates inside its support from the inputs into `near` (and `near_alphas`), so that
+/// the full pair terms are evaluated for neighbours only: a cell's candidates are about 6
+/// times its particles' neighbours in 3D (3 in 2D, where the copy costs more than it saves).
 struct Candidates<const D: usize> {
     cell: Option<usize>,
     /// The candidates' indices, in order.
@@ -230,12 +238,13 @@ struct Candidates<const D: usize> {
     blocks: Vec<Block<D>>,
     /// One per block with a per-particle `alpha`, else empty.
     alphas: Vec<BlockAlpha>,
-    /// The candidates' coordinates, lane by lane (padding included), for the selection.
+    /// With the selection, the candidates' coordinates, lane by lane, padded to whole
+    /// blocks; else empty.
     x: [Vec<f64>; D],
-    /// Scratch: 1 for each lane of `blocks` inside the current particle's support, else 0.
+    /// Scratch: 1 for each lane of `x` inside the current particle's support, else 0.
     is_near: Vec<u8>,
-    /// Scratch: the positions in `blocks` (`block * LANES + lane`) of the current
-    /// particle's neighbours, then spare entries.
+    /// Scratch: the positions in `index` of the current particle's neighbours, then spare
+    /// entries.
     near_at: Vec<u32>,
     /// The current particle's neighbours, packed like `blocks`; the last block is padded.
     near: Vec<Block<D>>,
@@ -259,12 +268,12 @@ impl<const D: usize> Candidates<D> {
     }
 
     /// Pack the candidates within the support of the particle at `xa` (`r^2 < s2`, the
-    /// particle itself excluded) into `near` and, with `alpha`, `near_alphas`, in the
-    /// candidates' order. The distance test is the one [`interact_block`] makes, so no
+    /// particle itself excluded) from `inp` into `near` and, with a per-particle `alpha`,
+    /// `near_alphas`, in the candidates' order. The distance test is the one [`interact_block`] makes, so no
     /// neighbour is lost and the padding it adds contributes nothing.
     #[inline(always)]
-    fn select_near(&mut self, xa: &Vector<D>, s2: f64, alpha: bool) {
-        let len = self.blocks.len() * LANES;
+    fn select_near(&mut self, xa: &Vector<D>, s2: f64, inp: &Inputs<D>) {
+        let len = self.x[0].len();
         self.near_at.resize(len + LANES, 0);
         self.is_near.resize(len, 0);
         let xs: [&[f64]; D] = std::array::from_fn(|d| &self.x[d][..len]);
@@ -284,71 +293,59 @@ impl<const D: usize> Candidates<D> {
             }
             n += mask.count_ones() as usize;
         }
+        // The neighbours' lanes overwrite a padded last block.
         let blocks = n.div_ceil(LANES);
         self.near.resize(blocks, Block::PADDING);
+        if let Some(last) = self.near.last_mut() {
+            *last = Block::PADDING;
+        }
         for (k, &at) in self.near_at[..n].iter().enumerate() {
-            let (at, kb, kl) = (at as usize, k / LANES, k % LANES);
-            self.near[kb].copy_lane(kl, &self.blocks[at / LANES], at % LANES);
+            let b = self.index[at as usize] as usize;
+            self.near[k / LANES].set_lane(k % LANES, inp, b);
         }
-        // The unused lanes of the last block.
-        let tail = n..blocks * LANES;
-        for k in tail.clone() {
-            self.near[k / LANES].copy_lane(k % LANES, &Block::PADDING, 0);
-        }
-        if alpha {
+        if !inp.alpha.is_empty() {
             self.near_alphas.resize(blocks, BlockAlpha::PADDING);
-            for (k, &at) in self.near_at[..n].iter().enumerate() {
-                let (at, kb, kl) = (at as usize, k / LANES, k % LANES);
-                let from = &self.alphas[at / LANES];
-                let to = &mut self.near_alphas[kb];
-                to.alpha[kl] = from.alpha[at % LANES];
-                to.vol[kl] = from.vol[at % LANES];
+            if let Some(last) = self.near_alphas.last_mut() {
+                *last = BlockAlpha::PADDING;
             }
-            for k in tail {
-                let to = &mut self.near_alphas[k / LANES];
-                to.alpha[k % LANES] = 0.0;
-                to.vol[k % LANES] = 0.0;
+            for (k, &at) in self.near_at[..n].iter().enumerate() {
+                let b = self.index[at as usize] as usize;
+                self.near_alphas[k / LANES].set_lane(k % LANES, inp, b);
             }
         }
     }
 
+    /// Take the candidates of `cell` from `inp`: with `select_near`, only their
+    /// coordinates, lane by lane and padded to whole blocks ([`Candidates::select_near`]
+    /// copies the neighbours from `inp`); otherwise as [`Block`]s.
     fn pack(&mut self, grid: &CellGrid<D>, cell: usize, inp: &Inputs<D>, select_near: bool) {
         self.cell = Some(cell);
         self.index.clear();
         grid.for_each_range_of_cell(cell, |range| {
             self.index.extend(range.start as u32..range.end as u32);
         });
-        self.blocks.clear();
-        self.blocks
-            .resize(self.index.len().div_ceil(LANES), Block::PADDING);
-        for (blk, index) in self.blocks.iter_mut().zip(self.index.chunks(LANES)) {
-            for (lane, &b) in index.iter().enumerate() {
-                let b = b as usize;
-                let (x, v) = (&inp.x[b], &inp.v[b]);
-                for d in 0..D {
-                    blk.x[d][lane] = x[d];
-                    blk.v[d][lane] = v[d];
-                }
-                blk.rho[lane] = inp.rho[b];
-                blk.p_rho2[lane] = inp.p_rho2[b];
-                blk.c[lane] = inp.c[b];
-                blk.mass[lane] = inp.mass[b];
-            }
-        }
+        let blocks = self.index.len().div_ceil(LANES);
         if select_near {
             for (d, x) in self.x.iter_mut().enumerate() {
                 x.clear();
-                x.extend(self.blocks.iter().flat_map(|blk| blk.x[d]));
+                x.extend(self.index.iter().map(|&b| inp.x[b as usize][d]));
+                x.resize(blocks * LANES, PAD_X);
+            }
+            return;
+        }
+        self.blocks.clear();
+        self.blocks.resize(blocks, Block::PADDING);
+        for (blk, index) in self.blocks.iter_mut().zip(self.index.chunks(LANES)) {
+            for (lane, &b) in index.iter().enumerate() {
+                blk.set_lane(lane, inp, b as usize);
             }
         }
         if !inp.alpha.is_empty() {
             self.alphas.clear();
-            self.alphas.resize(self.blocks.len(), BlockAlpha::PADDING);
+            self.alphas.resize(blocks, BlockAlpha::PADDING);
             for (blk, index) in self.alphas.iter_mut().zip(self.index.chunks(LANES)) {
                 for (lane, &b) in index.iter().enumerate() {
-                    let b = b as usize;
-                    blk.alpha[lane] = inp.alpha[b];
-                    blk.vol[lane] = inp.mass[b] / inp.rho[b];
+                    blk.set_lane(lane, inp, b as usize);
                 }
             }
         }
@@ -627,7 +624,7 @@ pub fn fluid_rates<
             };
             let alpha_a = if ALPHA { inp.alpha[a] } else { 0.0 };
             let (blocks, alphas) = if select_near {
-                cand.select_near(&x[a], k.s2, ALPHA);
+                cand.select_near(&x[a], k.s2, &inp);
                 (&cand.near, &cand.near_alphas)
             } else {
                 (&cand.blocks, &cand.alphas)
@@ -802,6 +799,109 @@ fn optional_chunks<T: Send>(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::VariableAlpha;
+    use crate::kernel::WendlandC2;
+
+    /// A uniform number in [-1, 1) from a 64-bit LCG.
+    fn jitter(s: &mut u64) -> f64 {
+        *s = s
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((*s >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+    }
+
+    /// The fused pass against the pairs summed one by one from [`crate::equations`], on a
+    /// jittered lattice with random velocities, densities and variable `alpha` (so that in
+    /// 3D the selected neighbours' `alpha` is read too): acceleration, density rate and
+    /// `d alpha / dt` (from `div v`), each within 1e-12 of the sum of its terms' sizes.
+    fn pass_matches_pair_by_pair_sums<const D: usize>() {
+        let mut par = FluidParams::<D>::test_water();
+        par.variable_alpha = Some(VariableAlpha {
+            alpha_min: 0.1,
+            alpha_max: 1.0,
+            decay: 0.2,
+        });
+        let kernel = WendlandC2::new(D, par.h);
+        let support = WendlandC2::SUPPORT * par.h;
+        let side: usize = if D == 3 { 9 } else { 30 };
+        let mut seed = 7;
+        let mut x = Vec::new();
+        for i in 0..side.pow(D as u32) {
+            let cell = Vector::<D>::from_fn(|d, _| ((i / side.pow(d as u32)) % side) as f64);
+            x.push((cell + Vector::<D>::from_fn(|_, _| 0.3 * jitter(&mut seed))) * par.dp);
+        }
+        let (grid, order) = CellGrid::build(&x, support);
+        let x: Vec<Vector<D>> = order.iter().map(|&i| x[i as usize]).collect();
+        let n = x.len();
+        let v: Vec<Vector<D>> = (0..n)
+            .map(|_| Vector::<D>::from_fn(|_, _| 0.5 * jitter(&mut seed)))
+            .collect();
+        let rho: Vec<f64> = (0..n).map(|_| 1000.0 + 10.0 * jitter(&mut seed)).collect();
+        let alpha: Vec<f64> = (0..n).map(|_| 0.5 + 0.4 * jitter(&mut seed)).collect();
+        let mass = vec![1000.0 * par.dp.powi(D as i32); n];
+        let mut out = Rates::default();
+        out.resize(n, false);
+        fluid_rates::<_, D, false, false, true, false>(
+            kernel, &par, &grid, &x, &v, &rho, &alpha, &mass, &mut out,
+        );
+        let p_rho2 = |a: usize| {
+            let (p, _) = tait_pressure_and_sound_speed(rho[a], par.rho0, par.c0, par.gamma);
+            p / (rho[a] * rho[a])
+        };
+        let sound = |a: usize| tait_pressure_and_sound_speed(rho[a], par.rho0, par.c0, par.gamma).1;
+        let va = par.variable_alpha.unwrap();
+        for a in 0..n {
+            let (mut acc, mut acc_size) = (Vector::<D>::zeros(), 0.0);
+            let (mut drho, mut drho_size, mut div, mut div_size) = (0.0, 0.0, 0.0, 0.0);
+            for b in (0..n).filter(|&b| b != a) {
+                let r_ab = x[a] - x[b];
+                let r = r_ab.norm();
+                if r >= support {
+                    continue;
+                }
+                let v_ab = v[a] - v[b];
+                let vr = v_ab.dot(&r_ab);
+                let (inv_r, inv_rho_bar) =
+                    inverse_distance_and_mean_density(r, 0.5 * (rho[a] + rho[b]));
+                let v_sig = signal_velocity(sound(a), sound(b), vr * inv_r, par.beta);
+                let alpha_ab = 0.5 * (alpha[a] + alpha[b]);
+                let pi_ab = artificial_viscosity(vr * inv_r, v_sig, inv_rho_bar, alpha_ab);
+                let f = momentum_factor(p_rho2(a), p_rho2(b), pi_ab);
+                let term = r_ab * (kernel.dw_r(r) * mass[b] * f);
+                acc -= term;
+                acc_size += term.norm();
+                let c = continuity(mass[b], vr, kernel.dw_r(r));
+                drho += c;
+                drho_size += c.abs();
+                let dv = velocity_divergence(mass[b] / rho[b], vr, kernel.dw_r(r));
+                div += dv;
+                div_size += dv.abs();
+            }
+            let tau = morris_monaghan_decay_time(par.h, va.decay, sound(a));
+            let rate =
+                |div| morris_monaghan_alpha_rate(alpha[a], div, va.alpha_min, va.alpha_max, tau);
+            assert!((out.acc[a] - acc).norm() <= 1e-12 * acc_size, "acc of {a}");
+            assert!(
+                (out.drho[a] - drho).abs() <= 1e-12 * drho_size,
+                "drho of {a}"
+            );
+            let dalpha_size = (rate(div + div_size) - rate(div - div_size)).abs();
+            assert!(
+                (out.switch[a].dalpha - rate(div)).abs() <= 1e-12 * dalpha_size,
+                "dalpha of {a}"
+            );
+        }
+    }
+
+    #[test]
+    fn pass_matches_pair_by_pair_sums_2d() {
+        pass_matches_pair_by_pair_sums::<2>();
+    }
+
+    #[test]
+    fn pass_matches_pair_by_pair_sums_3d() {
+        pass_matches_pair_by_pair_sums::<3>();
+    }
 
     #[test]
     fn lane_mask_and_left_pack_list_the_flagged_lanes_in_order() {

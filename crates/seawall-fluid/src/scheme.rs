@@ -269,8 +269,9 @@ impl<const D: usize> Candidates<D> {
 
     /// Pack the candidates within the support of the particle at `xa` (`r^2 < s2`, the
     /// particle itself excluded) from `inp` into `near` and, with a per-particle `alpha`,
-    /// `near_alphas`, in the candidates' order. The distance test is the one [`interact_block`] makes, so no
-    /// neighbour is lost and the padding it adds contributes nothing.
+    /// `near_alphas`, in the candidates' order. The distance test is the one
+    /// [`interact_block`] makes, so no neighbour is lost and the padding it adds
+    /// contributes nothing.
     #[inline(always)]
     fn select_near(&mut self, xa: &Vector<D>, s2: f64, inp: &Inputs<D>) {
         let len = self.x[0].len();

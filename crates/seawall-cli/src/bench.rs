@@ -5,10 +5,9 @@ use std::path::PathBuf;
 
 use serde_json::json;
 
-use seawall_boundary::{BodyDim, BoundaryMethod, Dim};
+use seawall_boundary::{BodyDim, Dim};
 
 use crate::dam_break;
-use crate::output::kept_for;
 use crate::run::{RunOptions, RunReport, run};
 use seawall_fluid::diagnostics::mean_neighbours;
 
@@ -115,13 +114,7 @@ where
         }
     })
     .map_err(|e| e.to_string())?;
-    let estimate = seawall_fluid::memory::estimate(
-        &scene.params,
-        (r.particles, r.boundary_particles),
-        scene.boundary.method == BoundaryMethod::Adami,
-        scene.relaxation.is_some(),
-        kept_for(&scene.output_fields),
-    );
+    let estimate = crate::records::particles_estimate(&scene, (r.particles, r.boundary_particles));
     Ok((r, neighbours, estimate))
 }
 

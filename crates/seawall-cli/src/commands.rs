@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use seawall_boundary::rigid::Kinematics;
-use seawall_boundary::{BodyDim, BoundaryMethod, Dim};
+use seawall_boundary::{BodyDim, Dim};
 use seawall_case::{Case, CaseError};
 use seawall_fluid::Simulation;
 
@@ -121,14 +121,7 @@ where
     let mut sim = Simulation::new(p.clone(), particles_of(&scene));
     sim.initialise(&mut boundary);
     let n = scene.positions.len();
-    let filled = scene.boundary.method == BoundaryMethod::Adami;
-    let bytes = seawall_fluid::memory::estimate(
-        p,
-        (n, boundary.len()),
-        filled,
-        scene.relaxation.is_some(),
-        crate::output::kept_for(&scene.output_fields),
-    );
+    let bytes = crate::records::particles_estimate(&scene, (n, boundary.len()));
     println!("case: {} ({}D)", scene.name, D);
     println!("fluid particles: {n}");
     println!("boundary particles: {}", boundary.len());

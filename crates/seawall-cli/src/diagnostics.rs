@@ -237,7 +237,12 @@ pub struct DiagnosticsWriter {
     /// The particle ids of each circulation loop, in order around it.
     loops: Vec<Vec<u32>>,
     columns: Vec<String>,
-    saved: SavedDiagnostics,
+    /// Index `k` of the next sample, due at `k * interval`.
+    next: u64,
+    /// The step of the last row.
+    last_step: Option<u64>,
+    /// See [`SavedDiagnostics::reference_energy`].
+    reference_energy: f64,
     log: CsvLog,
 }
 
@@ -256,38 +261,32 @@ impl DiagnosticsWriter {
     {
         let path = dir.join(FILE);
         let interval = scene.diagnostics_interval;
-        let fresh = saved.is_none();
-        let saved = match saved {
-            Some(s) if s.interval != interval => {
-                return Err(format!(
-                    "the checkpoint's diagnostics interval differs from the case's: {} s \
-                     against {interval} s",
-                    s.interval
-                ));
-            }
-            Some(s) => s,
-            None => SavedDiagnostics {
-                interval,
-                ..SavedDiagnostics::default()
-            },
-        };
+        if let Some(s) = saved.as_ref().filter(|s| s.interval != interval) {
+            return Err(format!(
+                "the checkpoint's diagnostics interval differs from the case's: {} s \
+                 against {interval} s",
+                s.interval
+            ));
+        }
         let bodies = free_bodies(boundary).next().is_some();
         let loops = loop_particles(scene)?;
         let columns = columns(D, bodies, loops.len());
         let header = columns.join(",");
         // A new run in an old run directory: the old diagnostics are not this run's.
-        let log = if fresh {
-            CsvLog::create(path, &header)
-        } else {
-            CsvLog::resume(path, &header, &saved.log)
+        let log = match &saved {
+            None => CsvLog::create(path, &header),
+            Some(s) => CsvLog::resume(path, &header, &s.log),
         }
         .map_err(|e| e.to_string())?;
+        let saved = saved.unwrap_or_default();
         Ok(Self {
             interval,
             bodies,
             columns,
             loops,
-            saved,
+            next: saved.next,
+            last_step: saved.last_step,
+            reference_energy: saved.reference_energy,
             log,
         })
     }
@@ -295,8 +294,11 @@ impl DiagnosticsWriter {
     /// The state to put in a checkpoint (after a [`Self::flush`]).
     pub fn saved(&self) -> SavedDiagnostics {
         SavedDiagnostics {
+            interval: self.interval,
+            next: self.next,
+            last_step: self.last_step,
+            reference_energy: self.reference_energy,
             log: self.log.saved(),
-            ..self.saved.clone()
         }
     }
 
@@ -306,14 +308,13 @@ impl DiagnosticsWriter {
         Dim<D>: BodyDim<D>,
     {
         let t = sim.time;
-        let s = &self.saved;
-        if t < s.next as f64 * self.interval * (1.0 - 1e-12) {
+        if t < self.next as f64 * self.interval * (1.0 - 1e-12) {
             return;
         }
         let after = (t * (1.0 + 1e-12) / self.interval).floor() as u64 + 1;
-        let next = after.max(s.next + 1);
+        let next = after.max(self.next + 1);
         self.push(sim, boundary);
-        self.saved.next = next;
+        self.next = next;
     }
 
     /// Takes a sample of the last step of a run, unless it was sampled already.
@@ -321,7 +322,7 @@ impl DiagnosticsWriter {
     where
         Dim<D>: BodyDim<D>,
     {
-        if self.saved.last_step != Some(sim.step) {
+        if self.last_step != Some(sim.step) {
             self.push(sim, boundary);
         }
     }
@@ -335,11 +336,11 @@ impl DiagnosticsWriter {
         let v = values(sim, boundary, self.bodies, &self.loops);
         if self.log.is_empty() {
             let total = v[v.len() - 1];
-            self.saved.reference_energy = reference_energy(total, sim, boundary);
+            self.reference_energy = reference_energy(total, sim, boundary);
         }
         let fields: Vec<String> = v.iter().map(|x| format!("{x:e}")).collect();
         self.log.push(fields.join(","));
-        self.saved.last_step = Some(sim.step);
+        self.last_step = Some(sim.step);
     }
 
     /// Writes the rows not yet in `diagnostics.csv`.
@@ -365,7 +366,7 @@ impl DiagnosticsWriter {
             )
         };
         let drift: Vec<f64> = last.iter().zip(&first).map(|(b, a)| b - a).collect();
-        let reference = self.saved.reference_energy;
+        let reference = self.reference_energy;
         let relative = match drift.last() {
             Some(d) if reference > 0.0 => number(d / reference),
             _ => Value::Null,

@@ -63,6 +63,16 @@ pub struct SavedGauge {
     pub log: SavedLog,
 }
 
+impl SavedGauge {
+    /// The state of gauge `g` before its first sample.
+    fn new<const D: usize>(g: &Gauge<D>) -> Self {
+        Self {
+            spec: format!("{g:?}"),
+            ..Self::default()
+        }
+    }
+}
+
 /// The number of columns of a gauge's CSV.
 pub fn columns<const D: usize>(kind: &GaugeKind<D>) -> usize {
     header(kind).split(',').count()
@@ -87,7 +97,8 @@ pub struct GaugeWriter<const D: usize> {
     /// The points each panel gauge reads (empty for the other gauges).
     panels: Vec<Vec<Vector<D>>>,
     front: Front,
-    saved: Vec<SavedGauge>,
+    /// Each gauge's index `k` of its next sample, due at `k * interval`.
+    next: Vec<u64>,
     logs: Vec<CsvLog>,
 }
 
@@ -100,14 +111,7 @@ impl<const D: usize> GaugeWriter<D> {
         scene: &Scene<D>,
         saved: Option<Vec<SavedGauge>>,
     ) -> Result<Self, String> {
-        let fresh: Vec<SavedGauge> = scene
-            .gauges
-            .iter()
-            .map(|g| SavedGauge {
-                spec: format!("{g:?}"),
-                ..SavedGauge::default()
-            })
-            .collect();
+        let fresh: Vec<SavedGauge> = scene.gauges.iter().map(SavedGauge::new).collect();
         let fresh_run = saved.is_none();
         let saved = match saved {
             None => fresh,
@@ -179,18 +183,21 @@ impl<const D: usize> GaugeWriter<D> {
             gauges: scene.gauges.clone(),
             panels,
             front: Front::new(&scene.positions, scene.params.dp),
-            saved,
+            next: saved.iter().map(|s| s.next).collect(),
             logs,
         })
     }
 
     /// The state to put in a checkpoint (after a [`Self::flush`]).
     pub fn saved(&self) -> Vec<SavedGauge> {
-        let with_log = |(s, l): (&SavedGauge, &CsvLog)| SavedGauge {
-            log: l.saved(),
-            ..s.clone()
-        };
-        self.saved.iter().zip(&self.logs).map(with_log).collect()
+        let gauges = self.gauges.iter().zip(&self.next).zip(&self.logs);
+        gauges
+            .map(|((g, &next), log)| SavedGauge {
+                next,
+                log: log.saved(),
+                ..SavedGauge::new(g)
+            })
+            .collect()
     }
 
     /// Takes a sample of every gauge that is due at the simulation's time; `bodies` gives
@@ -201,9 +208,9 @@ impl<const D: usize> GaugeWriter<D> {
     {
         let t = sim.time;
         let mut snapshot = None;
-        let gauges = self.gauges.iter().zip(&mut self.saved).zip(&mut self.logs);
-        for (((g, s), log), points) in gauges.zip(&self.panels) {
-            if t < s.next as f64 * g.interval * (1.0 - 1e-12) {
+        let gauges = self.gauges.iter().zip(&mut self.next).zip(&mut self.logs);
+        for (((g, next), log), points) in gauges.zip(&self.panels) {
+            if t < *next as f64 * g.interval * (1.0 - 1e-12) {
                 continue;
             }
             let text = |v: Option<f64>| v.map_or_else(String::new, |v| format!("{v:e}"));
@@ -255,7 +262,7 @@ impl<const D: usize> GaugeWriter<D> {
             log.push(format!("{t:e},{fields}"));
             // The next multiple of the interval after t (at least the one after this).
             let after = (t * (1.0 + 1e-12) / g.interval).floor() as u64 + 1;
-            s.next = after.max(s.next + 1);
+            *next = after.max(*next + 1);
         }
     }
 

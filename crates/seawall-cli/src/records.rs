@@ -8,7 +8,7 @@
 //! and 13.4 MiB for the particles alone; the row sizes below are the ones that gave the 5.2
 //! MiB of its rows. The same runs since: 13.0 and 13.7 MiB.)
 
-use seawall_boundary::BodyMotion;
+use seawall_boundary::{BodyMotion, BoundaryMethod};
 use seawall_case::Scene;
 
 use crate::{diagnostics, gauges};
@@ -38,8 +38,20 @@ pub fn bytes<const D: usize>(scene: &Scene<D>) -> usize {
     gauges + rows(scene.diagnostics_interval, columns)
 }
 
+/// [`seawall_fluid::memory::estimate`] for a run of `scene` with `particles` (fluid,
+/// boundary): the particles' and walls' arrays, without the records.
+pub fn particles_estimate<const D: usize>(scene: &Scene<D>, particles: (usize, usize)) -> usize {
+    seawall_fluid::memory::estimate(
+        &scene.params,
+        particles,
+        scene.boundary.method == BoundaryMethod::Adami,
+        scene.relaxation.is_some(),
+        crate::output::kept_for(&scene.output_fields),
+    )
+}
+
 /// The peak estimate of a run of `scene` from `particles_bytes` (what
-/// [`seawall_fluid::memory::estimate`] gives): with its records. (A checkpoint is streamed
+/// [`particles_estimate`] gives): with its records. (A checkpoint is streamed
 /// to its file and adds nothing.)
 pub fn estimate<const D: usize>(scene: &Scene<D>, particles_bytes: usize) -> usize {
     particles_bytes + bytes(scene)

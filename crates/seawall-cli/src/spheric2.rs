@@ -5,7 +5,6 @@
 use std::path::Path;
 use std::time::SystemTime;
 
-use seawall_boundary::BoundaryMethod;
 use serde_json::json;
 
 use crate::bench::peak_resident_bytes;
@@ -375,13 +374,8 @@ pub fn validate(
     let a = Analysis::new(out, scene.params.dp, scene.end_time.min(WINDOW_END))?;
     a.charts(out)?;
     let passed = a.targets_met() && report.escaped_particles == 0;
-    let particles = seawall_fluid::memory::estimate(
-        &scene.params,
-        (report.particles, report.boundary_particles),
-        scene.boundary.method == BoundaryMethod::Adami,
-        scene.relaxation.is_some(),
-        crate::output::kept_for(&scene.output_fields),
-    );
+    let particles =
+        crate::records::particles_estimate(&scene, (report.particles, report.boundary_particles));
     let estimate = crate::records::estimate(&scene, particles);
     let peak_rss = peak_resident_bytes();
     let mut metrics = a.metrics(passed);

@@ -295,6 +295,7 @@ pub fn decode<const D: usize>(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::NoExternalForces;
 
     /// The checkpoint bytes of `sim`.
     fn encode<const D: usize>(sim: &Simulation<D>, hash: u64, extra: &[u8]) -> Vec<u8> {
@@ -302,7 +303,6 @@ mod tests {
         write(&mut bytes, sim, hash, extra).unwrap();
         bytes
     }
-    use crate::NoExternalForces;
 
     fn sim() -> Simulation<2> {
         let params = FluidParams {

@@ -25,9 +25,9 @@ pub const BASELINE_BYTES: usize = 8 << 20;
 /// A frame is streamed from the particles' arrays and adds nothing (but its ids, 8 bytes,
 /// when asked for). With a per-particle alpha (Balsara switch or variable alpha) the switch
 /// state and the pair alpha add 24; with variable alpha, alpha itself and its predicted
-/// value 16 more (its last good copy is one of `kept`). (Measured on the 2D dam break at dp = 0.2 mm, 163 306
-/// particles, 5 steps, before the frame change: both switches on raise the peak by 4.8 MiB,
-/// 31 bytes per particle, against the 48 counted here.)
+/// value 16 more (its last good copy is one of `kept`). (Measured on the 2D dam break at
+/// dp = 0.2 mm, 163 306 particles, 5 steps, before the frame change: both switches on raise
+/// the peak by 4.8 MiB, 31 bytes per particle, against the 48 counted here.)
 pub fn bytes_per_particle<const D: usize>(
     params: &FluidParams<D>,
     relaxation: bool,

@@ -36,9 +36,14 @@ use seawall_fluid::eos::{tait_density, tait_sound_speed};
 use seawall_fluid::equations::{artificial_viscosity, momentum_factor, signal_velocity};
 use seawall_fluid::grid::CellGrid;
 use seawall_fluid::kernel::{CubicSpline, Gaussian, Kernel, WendlandC2};
+use seawall_fluid::selection::NearCandidates;
 use seawall_fluid::{FluidParams, FluidView, KernelKind, Vector};
 
 use crate::WallSpec;
+
+/// Queries per rayon task of the wall loops (a task packs the candidates of each query cell
+/// it visits).
+const QUERY_CHUNK: usize = 512;
 
 /// Wall particles filling the solid behind the walls or inside a body, sorted by cell, and
 /// the pressure they took from the fluid in the last evaluation.
@@ -191,69 +196,81 @@ impl<const D: usize> WallParticles<D> {
         drho: &mut [f64],
     ) {
         let k = K::new(D, self.h);
-        let s2 = self.support * self.support;
         let (rho0, c0, gamma, g) = (self.rho0, self.c0, self.gamma, self.gravity);
-        let (wx, wa, viscosity) = (&self.x, &self.a, self.viscosity);
+        let (support, viscosity) = (self.support, self.viscosity);
+        let (walls, fluid_set) = ((&self.grid, &self.x[..]), (fluid.grid, fluid.x));
+        // Each wall particle's pressure from the fluid around it, into `p_rho2`, then its
+        // density, `P_w / rho_w^2` and sound speed in place.
+        let wa = &self.a;
+        self.p_rho2
+            .par_chunks_mut(QUERY_CHUNK)
+            .enumerate()
+            .for_each_init(NearCandidates::default, |cand, (i, p_w)| {
+                let first = i * QUERY_CHUNK;
+                let queries = first..first + p_w.len();
+                cand.for_each_query(walls, queries, fluid_set, support, |w, near| {
+                    // AHA2012 eq. 27: the wall's own acceleration a_w enters as g - a_w.
+                    let g_w = if wa.is_empty() { g } else { g - wa[w] };
+                    p_w[w - first] = adami_wall_pressure(&k, &walls.1[w], &g_w, near, fluid);
+                });
+            });
         self.p_rho2
             .par_iter_mut()
             .zip(self.rho.par_iter_mut())
             .zip(self.c.par_iter_mut())
-            .with_min_len(256)
-            .enumerate()
-            .for_each(|(w, ((out, rho_w), c_w))| {
-                // AHA2012 eq. 27: the wall's own acceleration a_w enters as g - a_w.
-                let g_w = if wa.is_empty() { g } else { g - wa[w] };
-                let p = adami_wall_pressure(&k, s2, &wx[w], &g_w, fluid);
+            .with_min_len(QUERY_CHUNK)
+            .for_each(|((p_rho2, rho_w), c_w)| {
+                let p = *p_rho2;
                 let rho = tait_density(p, rho0, c0, gamma);
-                *out = p / (rho * rho);
+                *p_rho2 = p / (rho * rho);
                 if viscosity.is_some() {
                     *rho_w = rho;
                     *c_w = tait_sound_speed(rho, rho0, c0, gamma);
                 }
             });
-        let (wx, wn, wv, m, grid) = (&self.x, &self.n, &self.v, self.mass, &self.grid);
+        let (wx, wn, wv, m) = (&self.x, &self.n, &self.v, self.mass);
         let (wp, wrho, wc) = (&self.p_rho2, &self.rho, &self.c);
-        acc.par_iter_mut()
-            .zip(drho.par_iter_mut())
-            .with_min_len(256)
+        acc.par_chunks_mut(QUERY_CHUNK)
+            .zip(drho.par_chunks_mut(QUERY_CHUNK))
             .enumerate()
-            .for_each(|(a, (acc_a, drho_a))| {
-                let (xa, va, pa, rho_a) = (fluid.x[a], fluid.v[a], fluid.p_rho2[a], fluid.rho[a]);
-                // The wall pushes and never pulls: the fluid particle's own pressure enters
-                // its wall pairs floored at zero, as the wall's does.
-                let pa_push = pa.max(0.0);
-                // The sound speed for the viscosity, once the particle has a wall neighbour.
-                let mut c_a = None;
-                let mut f = Vector::<D>::zeros();
-                let mut d = 0.0;
-                grid.for_each_range(&xa, |range| {
-                    for w in range {
-                        let r = xa - wx[w];
-                        let r2 = r.norm_squared();
-                        if r2 < s2 {
-                            let dist = r2.sqrt();
-                            // grad_a W_aw = r_aw (1/r) dW/dr
-                            let grad = r * k.dw_r(dist);
-                            let v_aw = if wv.is_empty() { va } else { va - wv[w] };
-                            let pi = match viscosity {
-                                Some((alpha, beta)) => {
-                                    let vr = mirrored_ghost_vr(&v_aw, &wn[w], &r);
-                                    let c_a = *c_a.get_or_insert_with(|| {
-                                        tait_sound_speed(rho_a, rho0, c0, gamma)
-                                    });
-                                    let v_sig = signal_velocity(c_a, wc[w], vr / dist, beta);
-                                    let inv_rho_bar = 2.0 / (rho_a + wrho[w]);
-                                    artificial_viscosity(vr / dist, v_sig, inv_rho_bar, alpha)
-                                }
-                                None => 0.0,
-                            };
-                            f -= grad * (m * momentum_factor(pa_push, wp[w], pi));
-                            d += m * v_aw.dot(&grad);
-                        }
+            .for_each_init(NearCandidates::default, |cand, (i, (acc, drho))| {
+                let first = i * QUERY_CHUNK;
+                let queries = first..first + acc.len();
+                cand.for_each_query(fluid_set, queries, walls, support, |a, near| {
+                    if near.is_empty() {
+                        return;
                     }
+                    let (xa, va, pa, rho_a) =
+                        (fluid.x[a], fluid.v[a], fluid.p_rho2[a], fluid.rho[a]);
+                    // The wall pushes and never pulls: the fluid particle's own pressure
+                    // enters its wall pairs floored at zero, as the wall's does.
+                    let pa_push = pa.max(0.0);
+                    // The sound speed for the viscosity.
+                    let c_a = viscosity.map(|_| tait_sound_speed(rho_a, rho0, c0, gamma));
+                    let mut f = Vector::<D>::zeros();
+                    let mut d = 0.0;
+                    for &w in near {
+                        let w = w as usize;
+                        let r = xa - wx[w];
+                        let dist = r.norm_squared().sqrt();
+                        // grad_a W_aw = r_aw (1/r) dW/dr
+                        let grad = r * k.dw_r(dist);
+                        let v_aw = if wv.is_empty() { va } else { va - wv[w] };
+                        let pi = match (viscosity, c_a) {
+                            (Some((alpha, beta)), Some(c_a)) => {
+                                let vr = mirrored_ghost_vr(&v_aw, &wn[w], &r);
+                                let v_sig = signal_velocity(c_a, wc[w], vr / dist, beta);
+                                let inv_rho_bar = 2.0 / (rho_a + wrho[w]);
+                                artificial_viscosity(vr / dist, v_sig, inv_rho_bar, alpha)
+                            }
+                            _ => 0.0,
+                        };
+                        f -= grad * (m * momentum_factor(pa_push, wp[w], pi));
+                        d += m * v_aw.dot(&grad);
+                    }
+                    acc[a - first] += f;
+                    drho[a - first] += d;
                 });
-                *acc_a += f;
-                *drho_a += d;
             });
     }
 }
@@ -268,30 +285,26 @@ pub fn mirrored_ghost_vr<const D: usize>(v_aw: &Vector<D>, n: &Vector<D>, r_aw: 
     2.0 * v_aw.dot(n) * n.dot(r_aw)
 }
 
-/// The pressure AHA2012 eq. (27) gives a wall particle at `xw` from the fluid around it,
-/// for gravity less the wall's acceleration `g`, floored at zero; zero with no fluid within
-/// the support.
+/// The pressure AHA2012 eq. (27) gives a wall particle at `xw` from its fluid neighbours
+/// `near` (indices in `fluid`), for gravity less the wall's acceleration `g`, floored at
+/// zero; zero with none.
 fn adami_wall_pressure<K: Kernel, const D: usize>(
     k: &K,
-    s2: f64,
     xw: &Vector<D>,
     g: &Vector<D>,
+    near: &[u32],
     fluid: &FluidView<'_, D>,
 ) -> f64 {
     let (mut sw, mut sp, mut srr) = (0.0, 0.0, Vector::<D>::zeros());
-    fluid.grid.for_each_range(xw, |range| {
-        for f in range {
-            let r = xw - fluid.x[f];
-            let r2 = r.norm_squared();
-            if r2 < s2 {
-                let w = k.w(r2.sqrt());
-                let rho = fluid.rho[f];
-                sw += w;
-                sp += fluid.p_rho2[f] * rho * rho * w;
-                srr += r * (rho * w);
-            }
-        }
-    });
+    for &f in near {
+        let f = f as usize;
+        let r = xw - fluid.x[f];
+        let w = k.w(r.norm_squared().sqrt());
+        let rho = fluid.rho[f];
+        sw += w;
+        sp += fluid.p_rho2[f] * rho * rho * w;
+        srr += r * (rho * w);
+    }
     if sw > 0.0 {
         ((sp + g.dot(&srr)) / sw).max(0.0)
     } else {

@@ -228,6 +228,60 @@ impl<const D: usize> CellGrid<D> {
             }
         }
     }
+
+    /// Calls `f(range)` for each contiguous range of sorted point indices in the cells that
+    /// meet the box `lo..=hi`, in increasing order: every point inside the box, and others.
+    pub fn for_each_range_in_box(
+        &self,
+        lo: &Vector<D>,
+        hi: &Vector<D>,
+        mut f: impl FnMut(std::ops::Range<usize>),
+    ) {
+        let (mut a, mut b) = ([0usize; D], [0usize; D]);
+        for d in 0..D {
+            let kl = ((lo[d] - self.origin[d]) * self.inv_cell).floor();
+            let kh = ((hi[d] - self.origin[d]) * self.inv_cell).floor();
+            let last = (self.dims[d] - 1) as f64;
+            // Also false for a NaN corner: such a box meets no cell.
+            if !(kh >= 0.0 && kl <= last) {
+                return;
+            }
+            a[d] = kl.max(0.0) as usize;
+            b[d] = kh.min(last) as usize;
+        }
+        // The rows of cells along x, with the other coordinates counted up from `a`, y first.
+        let mut c = a;
+        loop {
+            let first = self.linear(&c);
+            let start = self.cell_start[first] as usize;
+            let end = self.cell_start[first + b[0] - a[0] + 1] as usize;
+            if start < end {
+                f(start..end);
+            }
+            let mut d = 1;
+            loop {
+                if d == D {
+                    return;
+                }
+                if c[d] < b[d] {
+                    c[d] += 1;
+                    break;
+                }
+                c[d] = a[d];
+                d += 1;
+            }
+        }
+    }
+
+    /// The smallest box holding the sorted points in `cell`, or `None` for an empty cell.
+    pub fn points_box(&self, cell: usize, x: &[Vector<D>]) -> Option<(Vector<D>, Vector<D>)> {
+        let pts = &x[self.points_in(cell)];
+        let first = pts.first()?;
+        Some(
+            pts.iter()
+                .fold((*first, *first), |(lo, hi), p| (lo.inf(p), hi.sup(p))),
+        )
+    }
 }
 
 #[cfg(test)]

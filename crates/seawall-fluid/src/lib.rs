@@ -17,6 +17,7 @@ pub mod params;
 pub mod particles;
 pub mod probes;
 pub mod scheme;
+pub mod selection;
 pub mod timestep;
 pub mod waves;
 

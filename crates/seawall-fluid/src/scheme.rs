@@ -20,6 +20,7 @@ use crate::equations::{
 };
 use crate::grid::CellGrid;
 use crate::kernel::Kernel;
+use crate::selection::{LANES, PAD_X, select_within};
 use crate::{FluidParams, Vector};
 
 /// Minimum number of particles per rayon task.
@@ -114,42 +115,9 @@ pub fn summation_density_pass<K: Kernel, const D: usize>(
         });
 }
 
-/// Candidate neighbours are processed this many at a time, as one vector per quantity.
-const LANES: usize = 8;
-
 /// Particles per rayon task of the fused pass (a task packs the candidates of each cell
 /// it visits, so a task spans several cells).
 const PAIR_CHUNK: usize = 512;
-
-/// For each mask of [`LANES`] bits, the lanes whose bit is set, in order, then zeros: a
-/// block's neighbours are moved to the front of a buffer with one look-up.
-const LEFT_PACK: [[u8; LANES]; 1 << LANES] = {
-    let mut table = [[0; LANES]; 1 << LANES];
-    let mut mask = 0;
-    while mask < 1 << LANES {
-        let (mut l, mut k) = (0, 0);
-        while l < LANES {
-            if mask & (1 << l) != 0 {
-                table[mask][k] = l as u8;
-                k += 1;
-            }
-            l += 1;
-        }
-        mask += 1;
-    }
-    table
-};
-
-/// The mask of [`LANES`] flags (0 or 1, one byte per lane): bit `l` is lane `l`'s flag.
-/// One multiplication gathers the bytes' low bits into the top byte.
-#[inline(always)]
-fn lane_mask(flags: &[u8; LANES]) -> usize {
-    let flags = u64::from_le_bytes(*flags);
-    (flags.wrapping_mul(0x0102_0408_1020_4080) >> 56) as usize
-}
-
-/// A padding lane's position: far outside any support, with a finite square.
-const PAD_X: f64 = 1e12;
 
 /// [`LANES`] candidate neighbours as struct-of-arrays, so that the pair loop works on
 /// whole vectors. Padding lanes lie at [`PAD_X`] with zero mass, velocity, pressure and
@@ -274,26 +242,7 @@ impl<const D: usize> Candidates<D> {
     /// contributes nothing.
     #[inline(always)]
     fn select_near(&mut self, xa: &Vector<D>, s2: f64, inp: &Inputs<D>) {
-        let len = self.x[0].len();
-        self.near_at.resize(len + LANES, 0);
-        self.is_near.resize(len, 0);
-        let xs: [&[f64]; D] = std::array::from_fn(|d| &self.x[d][..len]);
-        for (i, is_near) in self.is_near.iter_mut().enumerate() {
-            let r2 = Vector::<D>::from_fn(|d, _| xa[d] - xs[d][i]).norm_squared();
-            *is_near = u8::from(r2 < s2 && r2 > 0.0);
-        }
-        let mut n = 0;
-        for (j, is_near) in self.is_near.chunks_exact(LANES).enumerate() {
-            let mask = lane_mask(is_near.try_into().expect("LANES flags"));
-            // Branch-free: the block's neighbours are written to the front of `LANES`
-            // entries at `n`, and `n` advances by their number.
-            let base = (j * LANES) as u32;
-            let lanes = &LEFT_PACK[mask];
-            for (at, &l) in self.near_at[n..n + LANES].iter_mut().zip(lanes) {
-                *at = base + u32::from(l);
-            }
-            n += mask.count_ones() as usize;
-        }
+        let n = select_within(&self.x, xa, s2, 0.0, &mut self.is_near, &mut self.near_at);
         // The neighbours' lanes overwrite a padded last block.
         let blocks = n.div_ceil(LANES);
         self.near.resize(blocks, Block::PADDING);
@@ -902,18 +851,5 @@ mod tests {
     #[test]
     fn pass_matches_pair_by_pair_sums_3d() {
         pass_matches_pair_by_pair_sums::<3>();
-    }
-
-    #[test]
-    fn lane_mask_and_left_pack_list_the_flagged_lanes_in_order() {
-        for (mask, packed) in LEFT_PACK.iter().enumerate() {
-            let flags: [u8; LANES] = std::array::from_fn(|l| u8::from(mask & (1 << l) != 0));
-            assert_eq!(lane_mask(&flags), mask);
-            let set: Vec<u8> = (0..LANES as u8)
-                .filter(|&l| flags[l as usize] == 1)
-                .collect();
-            assert_eq!(&packed[..set.len()], &set[..], "mask {mask:#010b}");
-            assert!(packed[set.len()..].iter().all(|&l| l == 0));
-        }
     }
 }

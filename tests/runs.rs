@@ -358,6 +358,47 @@ fn adami_walls_that_would_fill_the_fluid_are_refused_before_the_run() {
     );
 }
 
+/// A gate between a column and a wet bed, with Adami walls: filled as the walls are, it would
+/// fill the bed (refused, naming the option); as a Monaghan & Kos gate it holds the two apart
+/// through the relaxation.
+#[test]
+fn a_repulsive_gate_holds_a_column_and_a_wet_bed_apart_with_adami_walls() {
+    let gate = 0.05715;
+    let regions = "fluid_regions=[{shape: rectangle, min: [0.0, 0.0], max: [0.05715, 0.1143]}, \
+                   {shape: rectangle, min: [0.05715, 0.0], max: [0.3429, 0.01143]}]";
+    let sets = ["resolution.dp=0.005715", "boundary.method=adami", regions];
+    let scene = case("dam_break_2d.yaml", &sets).build::<2>().unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let err = run(&mut scene.clone(), &options(dir.path()), &mut |_| {})
+        .expect_err("refused")
+        .to_string();
+    assert!(err.contains("relaxation.gate_force: monaghan_kos"), "{err}");
+
+    let repulsive = [&sets[..], &["relaxation.gate_force=monaghan_kos"]].concat();
+    let scene = case("dam_break_2d.yaml", &repulsive).build::<2>().unwrap();
+    // The column's particles come first (the regions' order).
+    let column = scene.positions.iter().filter(|p| p[0] < gate).count();
+    assert!(scene.positions[..column].iter().all(|p| p[0] < gate));
+    assert!(column > 0 && column < scene.positions.len());
+    let mut settled = None;
+    run(&mut scene.clone(), &options(dir.path()), &mut |sim| {
+        if settled.is_none() {
+            settled = Some((sim.time, sim.particles.x.clone(), sim.particles.id.clone()));
+        }
+    })
+    .expect("the run");
+    let (t, x, id) = settled.expect("a first step");
+    assert_eq!(t, 0.0, "the first probe is the settled state at t = 0");
+    for (p, &i) in x.iter().zip(&id) {
+        let in_column = (i as usize) < column;
+        assert_eq!(
+            p[0] < gate,
+            in_column,
+            "particle {i} at {p:?} after the relaxation"
+        );
+    }
+}
+
 #[test]
 fn an_output_directory_that_cannot_be_made_is_named() {
     let scene = case("dam_break_2d.yaml", &["resolution.dp=0.005715"])

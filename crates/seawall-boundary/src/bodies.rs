@@ -424,6 +424,8 @@ where
 {
     /// The static walls.
     pub walls: Walls<D>,
+    /// Walls of their own method beside `walls` (the relaxation's repulsive gates).
+    pub gates: Option<Walls<D>>,
     /// The rigid bodies.
     pub bodies: Vec<Body<D>>,
     /// While held, bodies push the fluid but do not move (the relaxation before t = 0).
@@ -505,6 +507,7 @@ where
         }
         Ok(Self {
             walls,
+            gates: None,
             bodies,
             held: false,
             sponge: None,
@@ -705,6 +708,9 @@ where
 {
     fn add_rates(&mut self, fluid: &FluidView<'_, D>, acc: &mut [Vector<D>], drho: &mut [f64]) {
         self.walls.add_rates(fluid, acc, drho);
+        if let Some(gates) = &mut self.gates {
+            gates.add_rates(fluid, acc, drho);
+        }
         let (x, v, mass) = (fluid.x, fluid.v, fluid.mass);
         for b in 0..self.bodies.len() {
             self.bodies[b].move_wall_particles(self.held);

@@ -23,8 +23,9 @@ use crate::error::{CaseError, ErrorLocation};
 use crate::scene::CheckpointPolicy;
 use crate::schema::{
     BodyEntry, BodyShapeKind, BoundaryK, BoundaryMethod, CaseSpec, DensityChoice, DiffusionChoice,
-    GaugeColumn, GaugeEntry, GaugeType, IntegratorChoice, KernelChoice, LawEntry, LawType,
-    MotionKind, OutputField, RegionEntry, ShapeKind, VelocitySpec, WallEntry, WallType, WaveType,
+    GateForce, GaugeColumn, GaugeEntry, GaugeType, IntegratorChoice, KernelChoice, LawEntry,
+    LawType, MotionKind, OutputField, RegionEntry, ShapeKind, VelocitySpec, WallEntry, WallType,
+    WaveType,
 };
 use crate::series;
 use crate::tree::Node;
@@ -271,6 +272,7 @@ pub(crate) struct RelaxationSettings {
     pub duration: Option<f64>,
     pub damping_time: Option<f64>,
     pub gates: Vec<WallSpec>,
+    pub repulsive_gates: bool,
 }
 
 /// A gauge, checked, in the case's dimension.
@@ -996,6 +998,7 @@ pub(crate) fn resolve(spec: &CaseSpec, root: &Node, file: &str) -> R<Settings> {
                 duration,
                 damping_time,
                 gates,
+                repulsive_gates: r.gate_force == Some(GateForce::MonaghanKos),
             })
         }
     };

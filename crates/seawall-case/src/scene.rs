@@ -20,6 +20,9 @@ pub struct Relaxation {
     pub damping_time: f64,
     /// Walls present only during the phase (removed at t = 0).
     pub gates: Vec<WallSpec>,
+    /// Whether the gates push with the Monaghan & Kos force on both sides
+    /// (`gate_force: monaghan_kos`) rather than act as the case's walls do.
+    pub repulsive_gates: bool,
 }
 
 /// When a run writes its checkpoint (whichever comes first).
@@ -362,6 +365,7 @@ pub(crate) fn build<const D: usize>(
             duration,
             damping_time,
             gates: r.gates.clone(),
+            repulsive_gates: r.repulsive_gates,
         }
     });
     let gravity: [f64; D] = std::array::from_fn(|a| s.gravity.get(a).copied().unwrap_or(0.0));

@@ -667,6 +667,20 @@ pub struct RelaxationSpec {
     pub damping_time: Option<f64>,
     /// Walls present only during the phase, in the format of `walls:`.
     pub gates: Option<Vec<WallEntry>>,
+    /// How the gates hold the fluid; default `walls`.
+    pub gate_force: Option<GateForce>,
+}
+
+/// `relaxation.gate_force:`
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum GateForce {
+    /// As the case's walls do (`boundary.method`): with `adami` walls a gate is filled with
+    /// wall particles on its solid side, so fluid may lie on one side only.
+    Walls,
+    /// The Monaghan & Kos (1999) force from the gate's surface, which pushes fluid away on
+    /// both sides: a gate between a column and a wet bed with `adami` walls.
+    MonaghanKos,
 }
 
 /// `checkpoint:` when a run writes its checkpoint, whichever of the two comes first.

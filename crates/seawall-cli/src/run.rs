@@ -6,7 +6,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
 use indicatif::{ProgressBar, ProgressStyle};
-use seawall_boundary::{BodyDim, Boundary, Dim, WallSpec, Walls};
+use seawall_boundary::{BodyDim, Boundary, BoundaryMethod, BoundaryParams, Dim, WallSpec, Walls};
 use seawall_case::{Relaxation, Scene};
 use seawall_fluid::{Particles, PhaseTimes, Simulation, StepError, Vector, checkpoint};
 use serde_json::json;
@@ -184,7 +184,8 @@ where
              the fluid on its left, walking from its first point to its last, and a triangle \
              mesh on the side its normals (b - a) x (c - a) point to: give the points (or \
              each triangle's vertices) in the other order, or move the fluid regions off the \
-             walls (wall particles fill the solid side to the kernel support)",
+             walls (wall particles fill the solid side to the kernel support); a relaxation \
+             gate with fluid on both sides needs `relaxation.gate_force: monaghan_kos`",
             scene.positions[i],
             w.as_slice()
         )));
@@ -192,6 +193,29 @@ where
     let mut boundary = Boundary::new(walls, &scene.bodies, &scene.boundary, p, scene.mass)
         .map_err(RunError::Setup)?;
     boundary.sponge = scene.sponge;
+    Ok(boundary)
+}
+
+/// The boundary of the relaxation: the walls with the gates, or with
+/// [`Relaxation::repulsive_gates`] the walls beside the gates as Monaghan & Kos walls.
+fn gated_boundary_of<const D: usize>(
+    scene: &Scene<D>,
+    r: &Relaxation,
+) -> Result<Boundary<D>, RunError>
+where
+    Dim<D>: BodyDim<D>,
+{
+    if !r.repulsive_gates {
+        return boundary_of(scene, &r.gates);
+    }
+    let mut boundary = boundary_of(scene, &[])?;
+    let params = BoundaryParams {
+        method: BoundaryMethod::MonaghanKos,
+        ..scene.boundary
+    };
+    let gates = Walls::<D>::new(&r.gates, &params, &scene.params, scene.mass)
+        .map_err(|e| RunError::Setup(format!("relaxation.gates: {e}")))?;
+    boundary.gates = Some(gates);
     Ok(boundary)
 }
 
@@ -516,7 +540,7 @@ where
             // The run's walls are built again after the relaxation, so that their wall
             // particles are not held beside those of the walls with the gates.
             drop(boundary);
-            let gated = boundary_of(scene, &r.gates)?;
+            let gated = gated_boundary_of(scene, &r)?;
             // The particles live in `sim` now (the relaxation still needs their velocities).
             scene.positions = Vec::new();
             if !opts.quiet && std::io::stderr().is_terminal() {

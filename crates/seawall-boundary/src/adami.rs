@@ -245,8 +245,10 @@ impl<const D: usize> WallParticles<D> {
                     // The wall pushes and never pulls: the fluid particle's own pressure
                     // enters its wall pairs floored at zero, as the wall's does.
                     let pa_push = pa.max(0.0);
-                    // The sound speed for the viscosity.
-                    let c_a = viscosity.map(|_| tait_sound_speed(rho_a, rho0, c0, gamma));
+                    // The viscosity's coefficients with the particle's sound speed.
+                    let visc = viscosity.map(|(alpha, beta)| {
+                        (alpha, beta, tait_sound_speed(rho_a, rho0, c0, gamma))
+                    });
                     let mut f = Vector::<D>::zeros();
                     let mut d = 0.0;
                     for &w in near {
@@ -256,14 +258,14 @@ impl<const D: usize> WallParticles<D> {
                         // grad_a W_aw = r_aw (1/r) dW/dr
                         let grad = r * k.dw_r(dist);
                         let v_aw = if wv.is_empty() { va } else { va - wv[w] };
-                        let pi = match (viscosity, c_a) {
-                            (Some((alpha, beta)), Some(c_a)) => {
+                        let pi = match visc {
+                            Some((alpha, beta, c_a)) => {
                                 let vr = mirrored_ghost_vr(&v_aw, &wn[w], &r);
                                 let v_sig = signal_velocity(c_a, wc[w], vr / dist, beta);
                                 let inv_rho_bar = 2.0 / (rho_a + wrho[w]);
                                 artificial_viscosity(vr / dist, v_sig, inv_rho_bar, alpha)
                             }
-                            _ => 0.0,
+                            None => 0.0,
                         };
                         f -= grad * (m * momentum_factor(pa_push, wp[w], pi));
                         d += m * v_aw.dot(&grad);

@@ -362,16 +362,21 @@ where
         sim.dt = sim.dt.min(end - sim.time);
         good_time = sim.time;
         let t0 = Instant::now();
-        let result = sim.step(&mut boundary);
+        let result = sim.step(&mut boundary).map(|()| {
+            // Water splashed out of an open tank is gone from it: the run takes it out.
+            let spilled = boundary.spilled(&sim.particles.x);
+            sim.remove(&spilled);
+            spilled.len()
+        });
+        // The step loop's time includes taking out the spilled water.
         prog.wall_seconds += t0.elapsed().as_secs_f64();
-        if let Err(e) = result {
-            failure = Some(e);
-            break;
+        match result {
+            Ok(spilled) => prog.spilled += spilled,
+            Err(e) => {
+                failure = Some(e);
+                break;
+            }
         }
-        // Water splashed out of an open tank is gone from it: the run takes it out.
-        let spilled = boundary.spilled(&sim.particles.x);
-        sim.remove(&spilled);
-        prog.spilled += spilled.len();
         probe(&sim);
         let t0 = Instant::now();
         gauges.sample(&sim, &boundary.bodies);

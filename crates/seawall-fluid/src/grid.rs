@@ -242,8 +242,8 @@ impl<const D: usize> CellGrid<D> {
             let kl = ((lo[d] - self.origin[d]) * self.inv_cell).floor();
             let kh = ((hi[d] - self.origin[d]) * self.inv_cell).floor();
             let last = (self.dims[d] - 1) as f64;
-            // Also false for a NaN corner: such a box meets no cell.
-            if !(kh >= 0.0 && kl <= last) {
+            // Also false for an empty box or a NaN corner: such a box meets no cell.
+            if !(kh >= 0.0 && kl <= last && kl <= kh) {
                 return;
             }
             a[d] = kl.max(0.0) as usize;
@@ -321,6 +321,34 @@ mod tests {
         for (i, &c) in kept.iter().enumerate() {
             assert_eq!(grid.cell_of_point(i), c);
         }
+    }
+
+    /// A box query visits every point in the box; an empty box, a NaN corner and a box off
+    /// the grid visit none.
+    #[test]
+    fn a_box_query_covers_the_box_and_nothing_for_an_empty_or_nan_box() {
+        let x = cloud();
+        let (grid, order) = CellGrid::build(&x, 0.21);
+        let sorted: Vec<_> = order.iter().map(|&o| x[o as usize]).collect();
+        let visit = |lo: Vector2<f64>, hi: Vector2<f64>| {
+            let mut found = vec![];
+            grid.for_each_range_in_box(&lo, &hi, |r| found.extend(r));
+            found
+        };
+        let (lo, hi) = (Vector2::new(0.5, -4.5), Vector2::new(1.3, -3.9));
+        let found = visit(lo, hi);
+        let inside: Vec<usize> = (0..sorted.len())
+            .filter(|&j| (0..2).all(|d| sorted[j][d] >= lo[d] && sorted[j][d] <= hi[d]))
+            .collect();
+        assert!(!inside.is_empty());
+        assert!(inside.iter().all(|j| found.contains(j)));
+        assert!(
+            found.windows(2).all(|w| w[0] < w[1]),
+            "increasing, each once"
+        );
+        assert!(visit(hi, lo).is_empty());
+        assert!(visit(Vector2::new(f64::NAN, -4.5), hi).is_empty());
+        assert!(visit(Vector2::new(10.0, -4.5), Vector2::new(11.0, -3.9)).is_empty());
     }
 
     #[test]

@@ -20,7 +20,7 @@ use crate::equations::{
 };
 use crate::grid::CellGrid;
 use crate::kernel::Kernel;
-use crate::selection::{LANES, PAD_X, select_within};
+use crate::selection::{LANES, PAD_X, coordinate_columns, select_within};
 use crate::{FluidParams, Vector};
 
 /// Minimum number of particles per rayon task.
@@ -276,11 +276,7 @@ impl<const D: usize> Candidates<D> {
         });
         let blocks = self.index.len().div_ceil(LANES);
         if select_near {
-            for (d, x) in self.x.iter_mut().enumerate() {
-                x.clear();
-                x.extend(self.index.iter().map(|&b| inp.x[b as usize][d]));
-                x.resize(blocks * LANES, PAD_X);
-            }
+            coordinate_columns(&self.index, inp.x, &mut self.x);
             return;
         }
         self.blocks.clear();

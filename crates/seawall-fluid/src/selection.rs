@@ -17,7 +17,7 @@ pub(crate) const PAD_X: f64 = 1e12;
 
 /// For each mask of [`LANES`] bits, the lanes whose bit is set, in order, then zeros: a
 /// block's neighbours are moved to the front of a buffer with one look-up.
-pub(crate) const LEFT_PACK: [[u8; LANES]; 1 << LANES] = {
+const LEFT_PACK: [[u8; LANES]; 1 << LANES] = {
     let mut table = [[0; LANES]; 1 << LANES];
     let mut mask = 0;
     while mask < 1 << LANES {
@@ -37,9 +37,24 @@ pub(crate) const LEFT_PACK: [[u8; LANES]; 1 << LANES] = {
 /// The mask of [`LANES`] flags (0 or 1, one byte per lane): bit `l` is lane `l`'s flag.
 /// One multiplication gathers the bytes' low bits into the top byte.
 #[inline(always)]
-pub(crate) fn lane_mask(flags: &[u8; LANES]) -> usize {
+fn lane_mask(flags: &[u8; LANES]) -> usize {
     let flags = u64::from_le_bytes(*flags);
     (flags.wrapping_mul(0x0102_0408_1020_4080) >> 56) as usize
+}
+
+/// The coordinates of the points `index` of `x` as one column per axis, padded with
+/// [`PAD_X`] to whole blocks: the candidates [`select_within`] tests.
+pub(crate) fn coordinate_columns<const D: usize>(
+    index: &[u32],
+    x: &[Vector<D>],
+    cols: &mut [Vec<f64>; D],
+) {
+    let padded = index.len().div_ceil(LANES) * LANES;
+    for (d, col) in cols.iter_mut().enumerate() {
+        col.clear();
+        col.extend(index.iter().map(|&b| x[b as usize][d]));
+        col.resize(padded, PAD_X);
+    }
 }
 
 /// The lanes of the columns `xs` (one per axis, padded with [`PAD_X`] to whole blocks)
@@ -110,12 +125,7 @@ impl<const D: usize> NearCandidates<D> {
         grid.for_each_range_in_box(lo, hi, |range| {
             self.index.extend(range.start as u32..range.end as u32);
         });
-        let padded = self.index.len().div_ceil(LANES) * LANES;
-        for (d, col) in self.x.iter_mut().enumerate() {
-            col.clear();
-            col.extend(self.index.iter().map(|&b| x[b as usize][d]));
-            col.resize(padded, PAD_X);
-        }
+        coordinate_columns(&self.index, x, &mut self.x);
     }
 
     /// The candidates with `r^2 < s2` from `p`, as indices in the other set, increasing.

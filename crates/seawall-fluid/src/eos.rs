@@ -59,6 +59,16 @@ pub fn tait_pressure_and_sound_speed(rho: f64, rho0: f64, c0: f64, gamma: f64) -
     )
 }
 
+/// [`tait_pressure_and_sound_speed`] for water's exponent `gamma = 7`, from products alone:
+/// `x^7 = (x^3)^2 x` and `c = c0 x^3`, with no `powf` or `sqrt`, so that a loop over the
+/// particles vectorises. Within a few units in the last place of the general form.
+#[inline(always)]
+pub fn tait_pressure_and_sound_speed_gamma7(rho: f64, rho0: f64, c0: f64) -> (f64, f64) {
+    let x = rho / rho0;
+    let x3 = x * x * x;
+    (tait_stiffness(rho0, c0, 7.0) * (x3 * x3 * x - 1.0), c0 * x3)
+}
+
 /// Density at which the Tait EOS gives pressure `p` (the inverse of [`tait_pressure`]).
 pub fn tait_density(p: f64, rho0: f64, c0: f64, gamma: f64) -> f64 {
     rho0 * (1.0 + gamma * p / (rho0 * c0 * c0)).powf(1.0 / gamma)
@@ -94,6 +104,12 @@ mod tests {
                 "{rho}: {p1} {p0}"
             );
             assert!((c1 - c0).abs() <= 1e-14 * c0, "{rho}: {c1} {c0}");
+            let (p7, c7) = tait_pressure_and_sound_speed_gamma7(rho, 1000.0, 20.0);
+            assert!(
+                (p7 - p0).abs() <= 1e-12 * p0.abs().max(1.0),
+                "{rho}: {p7} {p0}"
+            );
+            assert!((c7 - c0).abs() <= 1e-14 * c0, "{rho}: {c7} {c0}");
         }
     }
 

@@ -10,7 +10,7 @@
 
 use rayon::prelude::*;
 
-use crate::eos::tait_pressure_and_sound_speed;
+use crate::eos::{tait_pressure_and_sound_speed, tait_pressure_and_sound_speed_gamma7};
 use crate::equations::{
     artificial_stress_coefficient, artificial_viscosity, balsara_switch, continuity,
     hydrostatic_density_difference, inverse_distance_and_mean_density,
@@ -642,7 +642,7 @@ pub fn fluid_rates<
 }
 
 /// Pressure over density squared and sound speed of each particle (eq 35), once per
-/// evaluation.
+/// evaluation; for `gamma = 7` from products ([`tait_pressure_and_sound_speed_gamma7`]).
 fn pressure_and_sound_speed(
     rho: &[f64],
     rho0: f64,
@@ -651,15 +651,35 @@ fn pressure_and_sound_speed(
     p_rho2: &mut [f64],
     c: &mut [f64],
 ) {
+    if gamma == 7.0 {
+        for_each_eos(rho, p_rho2, c, |r| {
+            tait_pressure_and_sound_speed_gamma7(r, rho0, c0)
+        });
+    } else {
+        for_each_eos(rho, p_rho2, c, |r| {
+            tait_pressure_and_sound_speed(r, rho0, c0, gamma)
+        });
+    }
+}
+
+/// `p_rho2[a] = P / rho^2` and `c[a]` from `(P, c) = eos(rho[a])`, in chunks in parallel.
+#[inline(always)]
+fn for_each_eos(
+    rho: &[f64],
+    p_rho2: &mut [f64],
+    c: &mut [f64],
+    eos: impl Fn(f64) -> (f64, f64) + Sync,
+) {
     p_rho2
-        .par_iter_mut()
-        .with_min_len(MIN_CHUNK)
-        .zip(c.par_iter_mut())
-        .enumerate()
-        .for_each(|(a, (p, c))| {
-            let (pressure, sound) = tait_pressure_and_sound_speed(rho[a], rho0, c0, gamma);
-            *p = pressure / (rho[a] * rho[a]);
-            *c = sound;
+        .par_chunks_mut(MIN_CHUNK)
+        .zip(c.par_chunks_mut(MIN_CHUNK))
+        .zip(rho.par_chunks(MIN_CHUNK))
+        .for_each(|((p, c), rho)| {
+            for ((p, c), &r) in p.iter_mut().zip(c.iter_mut()).zip(rho) {
+                let (pressure, sound) = eos(r);
+                *p = pressure / (r * r);
+                *c = sound;
+            }
         });
 }
 

@@ -441,7 +441,7 @@ where
     if failure.is_some() {
         // The last state that passed every check, as the final frame.
         if good_time > prog.last_frame_time {
-            frames.write(sim.last_good(), &sim.params, good_time)?;
+            frames.write(&sim.last_good().to_particles(), &sim.params, good_time)?;
         }
     } else {
         diagnostics.sample_last(&sim, &boundary);
@@ -563,7 +563,7 @@ where
                 }
                 Err(RunError::Relaxation(e)) => {
                     // Keep the last good state of the relaxation as frame 0 for inspection.
-                    frames.write(sim.last_good(), &sim.params, 0.0)?;
+                    frames.write(&sim.last_good().to_particles(), &sim.params, 0.0)?;
                     let s = json!({"case": scene.name, "dimension": D, "status": "diverged",
                         "error": format!("relaxation before t = 0: {e}")});
                     write_json(&opts.out.join("summary.json"), &s)?;

@@ -21,7 +21,7 @@ use crate::diagnostics::{Criterion, first_invalid, lift};
 use crate::dispatch::{PassInputs, fluid_pass};
 use crate::grid::CellGrid;
 use crate::kernel::{CubicSpline, Gaussian, Kernel, KernelKind, WendlandC2};
-use crate::particles::{Kept, permute, retain};
+use crate::particles::{Kept, Snapshot, permute, retain};
 use crate::scheme::{Rates, Switch, summation_density_pass};
 use crate::timestep::stable_dt;
 use crate::{DensityMode, FluidParams, IntegratorKind, Particles, Vector};
@@ -147,7 +147,7 @@ pub struct Simulation<const D: usize> {
     /// the neighbour grid, which spans the particles' bounding box.
     pub domain: Option<([f64; D], [f64; D])>,
     grid: CellGrid<D>,
-    last_good: Particles<D>,
+    last_good: Snapshot<D>,
     /// The fields of the last good state kept beside its positions (all by default).
     pub kept: Kept,
     v_pred: Vec<Vector<D>>,
@@ -176,7 +176,7 @@ impl<const D: usize> Simulation<D> {
         rates.resize(n, params.xsph_eps > 0.0);
         Self {
             params,
-            last_good: Particles::default(),
+            last_good: Snapshot::default(),
             kept: Kept::ALL,
             particles,
             rates,
@@ -230,9 +230,10 @@ impl<const D: usize> Simulation<D> {
         &self.grid
     }
 
-    /// The state before the last step (the last one that passed every check): the positions
-    /// and the fields of [`Self::kept`], the others empty; all empty before the first step.
-    pub fn last_good(&self) -> &Particles<D> {
+    /// The state before the last step (the last one that passed every check), in single
+    /// precision: the positions and the fields of [`Self::kept`], the others empty; all
+    /// empty before the first step.
+    pub fn last_good(&self) -> &Snapshot<D> {
         &self.last_good
     }
 

@@ -28,7 +28,7 @@ pub use kernel::KernelKind;
 pub use params::{
     ArtificialStress, DensityDiffusion, DensityMode, FluidParams, IntegratorKind, VariableAlpha,
 };
-pub use particles::{Kept, Particles};
+pub use particles::{Kept, Particles, Snapshot};
 
 /// A point or vector in `D` dimensions.
 pub type Vector<const D: usize> = nalgebra::SVector<f64, D>;

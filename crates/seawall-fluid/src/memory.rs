@@ -16,8 +16,8 @@ use crate::{FluidParams, IntegratorKind, Kept};
 pub const BASELINE_BYTES: usize = 8 << 20;
 
 /// Bytes held per fluid particle in `dim` dimensions: the particle fields (`16 D + 20`) and
-/// the copy of them kept as the last good state (the positions and the fields of `kept`,
-/// [`Kept::bytes_per_particle`]), the rates (`8 D + 32`, and `8 D` more
+/// the single-precision copy of them kept as the last good state (the positions and the
+/// fields of `kept`, [`Kept::bytes_per_particle`]), the rates (`8 D + 32`, and `8 D` more
 /// for the XSPH corrections with XSPH on), the predicted velocity and density (`8 D + 8`),
 /// the sort's order, cell keys and gather buffer (`8 D + 8`), the predictor-corrector's
 /// saved positions (`8 D`); with a `relaxation`, the initial velocities it gives back at its

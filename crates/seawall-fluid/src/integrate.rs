@@ -21,7 +21,7 @@ use crate::diagnostics::{Criterion, first_invalid, lift};
 use crate::dispatch::{PassInputs, fluid_pass};
 use crate::grid::CellGrid;
 use crate::kernel::{CubicSpline, Gaussian, Kernel, KernelKind, WendlandC2};
-use crate::particles::{Kept, Snapshot, permute, retain};
+use crate::particles::{Kept, Snapshot, permute, permute_via, retain};
 use crate::scheme::{Rates, Switch, summation_density_pass};
 use crate::timestep::stable_dt;
 use crate::{DensityMode, FluidParams, IntegratorKind, Particles, Vector};
@@ -254,7 +254,6 @@ impl<const D: usize> Simulation<D> {
         retain(&mut r.acc, &keep);
         retain(&mut r.drho, &keep);
         retain(&mut r.xsph, &keep);
-        retain(&mut r.vis, &keep);
         retain(&mut r.p_rho2, &keep);
         retain(&mut r.c, &keep);
         retain(&mut r.switch, &keep);
@@ -456,20 +455,28 @@ impl<const D: usize> Simulation<D> {
     /// Re-sort the particles by cell, with the per-particle arrays the step reads after the
     /// sort: the viscosity switches, the last rates for the leapfrog's predicted state, and
     /// the state at n of the predictor-corrector. The rest of the last evaluation's rates
-    /// (XSPH, `P/rho^2`, `c`, `vis`) and the leapfrog's predicted state are computed anew
-    /// after every sort.
+    /// (XSPH, `P/rho^2`, `c`, the signal speeds) and the leapfrog's predicted state are computed anew
+    /// after every sort; the leapfrog's predicted velocity and density arrays are the
+    /// gather's buffers meanwhile.
     fn sort(&mut self) {
         let t0 = Instant::now();
         let (grid, order) = CellGrid::build(&self.particles.x, self.support());
         self.grid = grid;
-        self.particles.permute(&order);
         permute(&mut self.rates.switch, &order);
         match self.params.integrator {
             IntegratorKind::Leapfrog => {
-                permute(&mut self.rates.acc, &order);
-                permute(&mut self.rates.drho, &order);
+                let (vectors, scalars) = (&mut self.v_pred, &mut self.rho_pred);
+                let (p, r) = (&mut self.particles, &mut self.rates);
+                for field in [&mut p.x, &mut p.v, &mut r.acc] {
+                    permute_via(field, &order, vectors);
+                }
+                for field in [&mut p.rho, &mut p.mass, &mut p.alpha, &mut r.drho] {
+                    permute_via(field, &order, scalars);
+                }
+                permute(&mut p.id, &order);
             }
             IntegratorKind::PredictorCorrector => {
+                self.particles.permute(&order);
                 permute(&mut self.alpha_pred, &order);
                 permute(&mut self.x0, &order);
                 permute(&mut self.v_pred, &order);
@@ -556,7 +563,7 @@ impl<const D: usize> Simulation<D> {
 
     fn next_dt(&self, ext: &dyn ExternalForces<D>) -> f64 {
         let r = &self.rates;
-        stable_dt(self.params.h, self.params.cfl, &r.acc, &r.c, &r.vis).min(ext.max_dt())
+        stable_dt(self.params.h, self.params.cfl, &r.acc, &r.signal).min(ext.max_dt())
     }
 
     fn check(&self, ext: &dyn ExternalForces<D>) -> Result<(), StepError> {

@@ -2,12 +2,12 @@
 //!
 //! Checked against the peak resident memory that `seawall bench --particles N --steps 3
 //! --threads 1 [--dimension 3]` reports beside this estimate (`memory_estimate_bytes`;
-//! 2026-12-18, after the scene's particles moved into
-//! the run and the last good state kept only the frame's fields): 3D, 400 554 fluid and
-//! 174 928 boundary particles, estimate 114.6 MiB against 121.7 MiB (-6 %); 997 464 and
-//! 321 133, 264.6 against 265.0 MiB (-0.2 %); 2D, 399 618 and 10 738, 80.3 against 90.2
-//! MiB (-11 %); 999 698 and 16 975, 188.3 against 221.3 MiB (-15 %: glibc keeps the sort's
-//! freed arrays resident; with `MALLOC_MMAP_THRESHOLD_=131072` the peak is 188.8 MiB).
+//! 2026-12-20, after the last good state went to single precision, the leapfrog's sort began
+//! to gather through the predicted arrays and the time step's signal speeds were kept per
+//! chunk of the pass): 3D, 400 554 fluid and 174 928 boundary particles, estimate 91.6 MiB
+//! against 89.3 MiB (+2.7 %); 997 464 and 321 133, 207.5 against 205.5 MiB (+1.0 %); 2D,
+//! 399 618 and 10 738, 63.5 against 68.7 MiB (-7.5 %); 999 698 and 16 975, 146.3 against
+//! 157.6 MiB (-7.2 %).
 
 use crate::{FluidParams, IntegratorKind, Kept};
 
@@ -17,10 +17,11 @@ pub const BASELINE_BYTES: usize = 8 << 20;
 
 /// Bytes held per fluid particle in `dim` dimensions: the particle fields (`16 D + 20`) and
 /// the single-precision copy of them kept as the last good state (the positions and the
-/// fields of `kept`, [`Kept::bytes_per_particle`]), the rates (`8 D + 32`, and `8 D` more
+/// fields of `kept`, [`Kept::bytes_per_particle`]), the rates (`8 D + 24`, and `8 D` more
 /// for the XSPH corrections with XSPH on), the predicted velocity and density (`8 D + 8`),
-/// the sort's order, cell keys and gather buffer (`8 D + 8`), the predictor-corrector's
-/// saved positions (`8 D`); with a `relaxation`, the initial velocities it gives back at its
+/// the sort's order and cell keys (`8`; the leapfrog gathers through the predicted arrays,
+/// the predictor-corrector through a new array per field, `8 D` more), the
+/// predictor-corrector's saved positions (`8 D`); with a `relaxation`, the initial velocities it gives back at its
 /// end (`8 D`; the scene's positions and velocities are dropped once the particles are made).
 /// A frame is streamed from the particles' arrays and adds nothing (but its ids, 8 bytes,
 /// when asked for). With a per-particle alpha (Balsara switch or variable alpha) the switch
@@ -35,13 +36,12 @@ pub fn bytes_per_particle<const D: usize>(
 ) -> usize {
     let (dim, integrator) = (D, params.integrator);
     let particles = 16 * dim + 20;
-    let rates = 8 * dim + 32 + if params.xsph_eps > 0.0 { 8 * dim } else { 0 };
+    let rates = 8 * dim + 24 + if params.xsph_eps > 0.0 { 8 * dim } else { 0 };
     let predicted = 8 * dim + 8;
-    let sort = 8 * dim + 8;
-    let saved = if integrator == IntegratorKind::PredictorCorrector {
-        8 * dim
+    let (sort, saved) = if integrator == IntegratorKind::PredictorCorrector {
+        (8 * dim + 8, 8 * dim)
     } else {
-        0
+        (8, 0)
     };
     let initial = if relaxation { 8 * dim } else { 0 };
     let switches = if params.per_particle_alpha() { 24 } else { 0 };

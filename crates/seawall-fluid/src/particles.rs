@@ -196,6 +196,21 @@ impl Kept {
     }
 }
 
+/// Gather `data` through `order` into `buffer`, then swap the two: `data[k] <- data[order[k]]`,
+/// and `buffer` is left holding the old `data`. A buffer the caller refills after the sort
+/// anyway serves as the gather's storage, in place of a new array per field.
+pub fn permute_via<T: Copy + Send + Sync>(data: &mut Vec<T>, order: &[u32], buffer: &mut Vec<T>) {
+    use rayon::prelude::*;
+    if data.is_empty() {
+        return;
+    }
+    order
+        .par_iter()
+        .map(|&o| data[o as usize])
+        .collect_into_vec(buffer);
+    std::mem::swap(data, buffer);
+}
+
 /// Gather `data` through `order`: `data[k] <- data[order[k]]`.
 pub fn permute<T: Copy + Send + Sync>(data: &mut Vec<T>, order: &[u32]) {
     use rayon::prelude::*;

@@ -35,8 +35,10 @@ pub struct Rates<const D: usize> {
     pub drho: Vec<f64>,
     /// XSPH correction to `dr/dt`, already multiplied by `epsilon`; empty with XSPH off.
     pub xsph: Vec<Vector<D>>,
-    /// Largest `h |v_ab . r_ab| / (r^2 + eta^2)` over neighbours, for the time step.
-    pub vis: Vec<f64>,
+    /// Per chunk of [`PAIR_CHUNK`] particles, the largest `c_a + h |v_ab . r_ab| / (r^2 +
+    /// eta^2)` (the sound speed plus the largest viscous rate over `a`'s neighbours) of its
+    /// particles: all that the time step's sound and viscous condition needs.
+    pub signal: Vec<f64>,
     /// `P / rho^2` [m^5/(kg s^2)], with `P` from the EOS at the evaluated density.
     pub p_rho2: Vec<f64>,
     /// Speed of sound [m/s] at the evaluated density.
@@ -78,7 +80,7 @@ impl<const D: usize> Rates<D> {
         } else {
             self.xsph = Vec::new();
         }
-        self.vis.resize(n, 0.0);
+        self.signal.resize(n.div_ceil(PAIR_CHUNK), 0.0);
         self.p_rho2.resize(n, 0.0);
         self.c.resize(n, 0.0);
         if !self.switch.is_empty() {
@@ -541,15 +543,11 @@ pub fn fluid_rates<
             acc,
             drho,
             mut xsph,
-            vis,
+            signal,
             mut switch,
         } = o;
-        for (i, ((acc_a, drho_a), vis_a)) in acc
-            .iter_mut()
-            .zip(drho.iter_mut())
-            .zip(vis.iter_mut())
-            .enumerate()
-        {
+        *signal = 0.0;
+        for (i, (acc_a, drho_a)) in acc.iter_mut().zip(drho.iter_mut()).enumerate() {
             let a = first + i;
             while grid.points_in(cell).end <= a {
                 cell += 1;
@@ -602,9 +600,10 @@ pub fn fluid_rates<
             if let Some(dx) = xsph.as_mut() {
                 dx[i] = Vector::<D>::from_fn(|d, _| sums.xsph[d].iter().sum::<f64>()) * eps;
             }
-            *vis_a = (0..LANES)
+            let vis_a = (0..LANES)
                 .map(|l| k.h * sums.vis[l] / sums.vis_den[l])
                 .fold(0.0, |m, r| if r > m { r } else { m });
+            *signal = signal.max(inp.c[a] + vis_a);
             if let Some(sw) = switch.as_mut().map(|s| &mut s[i]) {
                 let div: f64 = grad.div.iter().sum();
                 let curl = grad
@@ -632,13 +631,13 @@ pub fn fluid_rates<
         acc,
         drho,
         xsph,
-        vis,
+        signal,
         switch,
         ..
     } = out;
     let switch = if ALPHA { Some(switch) } else { None };
     let xsph = if XSPH { Some(xsph) } else { None };
-    for_each_chunk(acc, drho, xsph, vis, switch, &chunk);
+    for_each_chunk(acc, drho, xsph, signal, switch, &chunk);
 }
 
 /// Pressure over density squared and sound speed of each particle (eq 35), once per
@@ -713,7 +712,8 @@ struct ChunkOut<'a, const D: usize> {
     drho: &'a mut [f64],
     /// The XSPH corrections, with XSPH on.
     xsph: Option<&'a mut [Vector<D>]>,
-    vis: &'a mut [f64],
+    /// The chunk's entry of [`Rates::signal`].
+    signal: &'a mut f64,
     /// The viscosity switches, with a per-particle `alpha`.
     switch: Option<&'a mut [Switch]>,
 }
@@ -725,7 +725,7 @@ fn for_each_chunk<const D: usize>(
     acc: &mut [Vector<D>],
     drho: &mut [f64],
     xsph: Option<&mut Vec<Vector<D>>>,
-    vis: &mut [f64],
+    signal: &mut [f64],
     switch: Option<&mut Vec<Switch>>,
     chunk: &(dyn Fn(&mut Candidates<D>, usize, ChunkOut<'_, D>) + Sync),
 ) {
@@ -733,17 +733,17 @@ fn for_each_chunk<const D: usize>(
     acc.par_chunks_mut(PAIR_CHUNK)
         .zip(drho.par_chunks_mut(PAIR_CHUNK))
         .zip(optional_chunks(xsph, chunks))
-        .zip(vis.par_chunks_mut(PAIR_CHUNK))
+        .zip(signal.par_iter_mut())
         .zip(optional_chunks(switch, chunks))
         .enumerate()
         .for_each_init(
             Candidates::new,
-            |cand, (i, ((((acc, drho), xsph), vis), switch))| {
+            |cand, (i, ((((acc, drho), xsph), signal), switch))| {
                 let out = ChunkOut {
                     acc,
                     drho,
                     xsph,
-                    vis,
+                    signal,
                     switch,
                 };
                 chunk(cand, i * PAIR_CHUNK, out);

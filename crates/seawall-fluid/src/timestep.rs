@@ -10,17 +10,13 @@ use crate::Vector;
 /// Particles per rayon task of the reductions.
 const MIN_CHUNK: usize = 4096;
 
-/// The stable time step for accelerations `acc`, sound speeds `c` and viscous rates `vis`.
-/// The largest `|a|^2` and `c + vis` are found first (a maximum does not depend on the
-/// order, so on the thread count), then `dt_cv = h / max(c + vis)`: the same value as the
-/// smallest `h / (c + vis)`, since a rounded division falls as its divisor grows.
-pub fn stable_dt<const D: usize>(
-    h: f64,
-    cfl: f64,
-    acc: &[Vector<D>],
-    c: &[f64],
-    vis: &[f64],
-) -> f64 {
+/// The stable time step for accelerations `acc` and signal speeds `signal` (maxima of the
+/// sound speed plus the viscous rate `c_a + max_b h |v_ab . r_ab| / (r_ab^2 + 0.01 h^2)`,
+/// over any grouping of the particles). The largest `|a|^2` and signal are found first (a
+/// maximum does not depend on the order, so on the thread count), then `dt_cv = h /
+/// max(signal)`: the same value as the smallest `h / (c + vis)`, since a rounded division
+/// falls as its divisor grows.
+pub fn stable_dt<const D: usize>(h: f64, cfl: f64, acc: &[Vector<D>], signal: &[f64]) -> f64 {
     let amax = acc
         .par_iter()
         .with_min_len(MIN_CHUNK)
@@ -32,12 +28,7 @@ pub fn stable_dt<const D: usize>(
     } else {
         f64::INFINITY
     };
-    let signal = c
-        .par_iter()
-        .with_min_len(MIN_CHUNK)
-        .zip(vis)
-        .map(|(c, m)| c + m)
-        .reduce(|| 0.0, f64::max);
+    let signal = signal.iter().fold(0.0, |m: f64, &s| m.max(s));
     let dt_cv = if signal > 0.0 {
         h / signal
     } else {
@@ -67,6 +58,12 @@ mod tests {
             .map(|_| Vector::<2>::new(next() - 0.5, -9.81 + next()))
             .collect();
         let (h, cfl) = (0.0013, 0.2);
+        // The signal speeds as the pass gives them: the largest of each chunk of 7.
+        let signal: Vec<f64> = c
+            .chunks(7)
+            .zip(vis.chunks(7))
+            .map(|(c, v)| c.iter().zip(v).map(|(c, v)| c + v).fold(0.0, f64::max))
+            .collect();
         let dt_f = acc
             .iter()
             .map(|a| (h / a.norm()).sqrt())
@@ -77,7 +74,7 @@ mod tests {
             .map(|(c, m)| h / (c + m))
             .fold(f64::INFINITY, f64::min);
         assert_eq!(
-            stable_dt(h, cfl, &acc, &c, &vis).to_bits(),
+            stable_dt(h, cfl, &acc, &signal).to_bits(),
             (cfl * dt_f.min(dt_cv)).to_bits()
         );
     }

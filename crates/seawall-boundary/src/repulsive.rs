@@ -51,8 +51,9 @@ pub fn monaghan_kajtar_force<const D: usize>(
 pub struct BoundaryParticles<const D: usize> {
     /// Positions, sorted by cell.
     pub x: Vec<Vector<D>>,
-    /// Masses (the fluid particle mass for static walls, so the mass factor is 1).
-    pub mass: Vec<f64>,
+    /// The mass of every boundary particle (the fluid particle mass for static walls, so
+    /// the mass factor is 1).
+    pub mass: f64,
     grid: CellGrid<D>,
     /// Per cell of `grid`: whether any boundary particle lies in it or next to it.
     occupied: Vec<bool>,
@@ -68,7 +69,7 @@ impl<const D: usize> BoundaryParticles<D> {
         let x: Vec<_> = order.iter().map(|&o| x[o as usize]).collect();
         let k_over_beta = k / beta.powi(D as i32 - 1);
         Self {
-            mass: vec![mass; x.len()],
+            mass,
             x,
             occupied: grid.occupied_neighbourhoods(),
             grid,
@@ -116,7 +117,7 @@ impl<const D: usize> BoundaryParticles<D> {
                                 self.h,
                                 self.k_over_beta,
                                 mass[a],
-                                self.mass[k],
+                                self.mass,
                             );
                         }
                     }

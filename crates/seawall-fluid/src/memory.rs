@@ -3,11 +3,11 @@
 //! Checked against the peak resident memory that `seawall bench --particles N --steps 3
 //! --threads 1 [--dimension 3]` reports beside this estimate (`memory_estimate_bytes`;
 //! 2026-12-20, after the last good state went to single precision, the leapfrog's sort began
-//! to gather through the predicted arrays and the time step's signal speeds were kept per
-//! chunk of the pass): 3D, 400 554 fluid and 174 928 boundary particles, estimate 91.6 MiB
-//! against 89.3 MiB (+2.7 %); 997 464 and 321 133, 207.5 against 205.5 MiB (+1.0 %); 2D,
-//! 399 618 and 10 738, 63.5 against 68.7 MiB (-7.5 %); 999 698 and 16 975, 146.3 against
-//! 157.6 MiB (-7.2 %).
+//! to gather through the predicted arrays, the time step's signal speeds were kept per chunk
+//! of the pass and the boundary particles' mass became one number): 3D, 400 554 fluid and
+//! 174 928 boundary particles, estimate 90.3 MiB against 86.5 MiB (+4.4 %); 997 464 and
+//! 321 133, 205.1 against 201.4 MiB (+1.8 %); 2D, 399 618 and 10 738, 63.5 against 68.5 MiB
+//! (-7.4 %); 999 698 and 16 975, 146.2 against 158.0 MiB (-7.4 %).
 
 use crate::{FluidParams, IntegratorKind, Kept};
 
@@ -69,8 +69,8 @@ pub fn estimate<const D: usize>(
         + bytes_per_boundary_particle(D, filled) * boundary
 }
 
-/// Bytes held per boundary particle: position, mass, the sort's buffers, and the points
-/// of `walls.vtu` padded to 3D (`16 D + 32`). A wall particle filling the solid (`filled`)
+/// Bytes held per boundary particle: position, the sort's buffers, and the points of
+/// `walls.vtu` padded to 3D (`16 D + 24`; their mass is one number for all). A wall particle filling the solid (`filled`)
 /// also keeps its surface normal, pressure, density and sound speed (`8 D + 24`). (SPHERIC
 /// Test 2 at dp = 0.05 m, 5 280 fluid particles, `seawall validate spheric2 --quick --set
 /// time.end=0.05 --set output.interval=0.05 --set diagnostics.interval=0.05 --set
@@ -80,7 +80,7 @@ pub fn estimate<const D: usize>(
 /// 13.8 MiB when each counted twice the first figure besides, for the walls' surface
 /// particles.)
 pub fn bytes_per_boundary_particle(dim: usize, filled: bool) -> usize {
-    let surface = 16 * dim + 32;
+    let surface = 16 * dim + 24;
     if filled {
         surface + 8 * dim + 24
     } else {

@@ -363,9 +363,12 @@ where
         good_time = sim.time;
         let t0 = Instant::now();
         let result = sim.step(&mut boundary).map(|()| {
-            // Water splashed out of an open tank is gone from it: the run takes it out.
+            // Water splashed out of an open tank is gone from it: the run takes it out (timed
+            // as integration, so that the phases add up to the step loop).
+            let t = Instant::now();
             let spilled = boundary.spilled(&sim.particles.x);
             sim.remove(&spilled);
+            sim.phases.integration += t.elapsed().as_secs_f64();
             spilled.len()
         });
         // The step loop's time includes taking out the spilled water.

@@ -452,12 +452,11 @@ impl<const D: usize> Simulation<D> {
         kick_alpha(alpha, &self.rates.switch, tau);
     }
 
-    /// Re-sort the particles by cell, with the per-particle arrays the step reads after the
-    /// sort: the viscosity switches, the last rates for the leapfrog's predicted state, and
-    /// the state at n of the predictor-corrector. The rest of the last evaluation's rates
-    /// (XSPH, `P/rho^2`, `c`, the signal speeds) and the leapfrog's predicted state are computed anew
-    /// after every sort; the leapfrog's predicted velocity and density arrays are the
-    /// gather's buffers meanwhile.
+    /// Re-sort the particles by cell, with the per-particle arrays the step reads after the sort:
+    /// the viscosity switches, the last rates for the leapfrog's predicted state, and the state at
+    /// n of the predictor-corrector. The rest of the last evaluation's rates (XSPH, `P/rho^2`, `c`,
+    /// the signal speeds) and the leapfrog's predicted state are computed anew after every sort;
+    /// the leapfrog's predicted velocity and density arrays are the gather's buffers meanwhile.
     fn sort(&mut self) {
         let t0 = Instant::now();
         let (grid, order) = CellGrid::build(&self.particles.x, self.support());

@@ -15,20 +15,20 @@ use crate::{FluidParams, IntegratorKind, Kept};
 /// 1000`: 7.7 MB).
 pub const BASELINE_BYTES: usize = 8 << 20;
 
-/// Bytes held per fluid particle in `dim` dimensions: the particle fields (`16 D + 20`) and
-/// the single-precision copy of them kept as the last good state (the positions and the
-/// fields of `kept`, [`Kept::bytes_per_particle`]), the rates (`8 D + 24`, and `8 D` more
-/// for the XSPH corrections with XSPH on), the predicted velocity and density (`8 D + 8`),
-/// the sort's order and cell keys (`8`; the leapfrog gathers through the predicted arrays,
-/// the predictor-corrector through a new array per field, `8 D` more), the
-/// predictor-corrector's saved positions (`8 D`); with a `relaxation`, the initial velocities it gives back at its
-/// end (`8 D`; the scene's positions and velocities are dropped once the particles are made).
-/// A frame is streamed from the particles' arrays and adds nothing (but its ids, 8 bytes,
-/// when asked for). With a per-particle alpha (Balsara switch or variable alpha) the switch
-/// state and the pair alpha add 24; with variable alpha, alpha itself and its predicted
-/// value 16 more (its last good copy is one of `kept`). (Measured on the 2D dam break at
-/// dp = 0.2 mm, 163 306 particles, 5 steps, before the frame change: both switches on raise
-/// the peak by 4.8 MiB, 31 bytes per particle, against the 48 counted here.)
+/// Bytes held per fluid particle in `dim` dimensions: the particle fields (`16 D + 20`) and the
+/// single-precision copy of them kept as the last good state (the positions and the fields of
+/// `kept`, [`Kept::bytes_per_particle`]), the rates (`8 D + 24`, and `8 D` more for the XSPH
+/// corrections with XSPH on), the predicted velocity and density (`8 D + 8`), the sort's order and
+/// cell keys (`8`; the leapfrog gathers through the predicted arrays, the predictor-corrector
+/// through a new array per field, `8 D` more), the predictor-corrector's saved positions (`8 D`);
+/// with a `relaxation`, the initial velocities it gives back at its end (`8 D`; the scene's
+/// positions and velocities are dropped once the particles are made). A frame is streamed from the
+/// particles' arrays and adds nothing (but its ids, 8 bytes, when asked for). With a per-particle
+/// alpha (Balsara switch or variable alpha) the switch state and the pair alpha add 24; with
+/// variable alpha, alpha itself and its predicted value 16 more (its last good copy is one of
+/// `kept`). (Measured on the 2D dam break at dp = 0.2 mm, 163 306 particles, 5 steps, before the
+/// frame change: both switches on raise the peak by 4.8 MiB, 31 bytes per particle, against the 48
+/// counted here.)
 pub fn bytes_per_particle<const D: usize>(
     params: &FluidParams<D>,
     relaxation: bool,
@@ -69,16 +69,15 @@ pub fn estimate<const D: usize>(
         + bytes_per_boundary_particle(D, filled) * boundary
 }
 
-/// Bytes held per boundary particle: position, the sort's buffers, and the points of
-/// `walls.vtu` padded to 3D (`16 D + 24`; their mass is one number for all). A wall particle filling the solid (`filled`)
-/// also keeps its surface normal, pressure, density and sound speed (`8 D + 24`). (SPHERIC
-/// Test 2 at dp = 0.05 m, 5 280 fluid particles, `seawall validate spheric2 --quick --set
+/// Bytes held per boundary particle: position, the sort's buffers, and the points of `walls.vtu`
+/// padded to 3D (`16 D + 24`; their mass is one number for all). A wall particle filling the solid
+/// (`filled`) also keeps its surface normal, pressure, density and sound speed (`8 D + 24`).
+/// (SPHERIC Test 2 at dp = 0.05 m, 5 280 fluid particles, `seawall validate spheric2 --quick --set
 /// time.end=0.05 --set output.interval=0.05 --set diagnostics.interval=0.05 --set
-/// boundary.method=M`, 2026-12-18, after the relaxation stopped holding the run's walls
-/// beside its own: Monaghan & Kos walls, 15 130 boundary particles, estimate 12.5 MiB
-/// against a peak of 12.4 MiB; Adami walls, 16 332 wall particles, peak 12.6 MiB, against
-/// 13.8 MiB when each counted twice the first figure besides, for the walls' surface
-/// particles.)
+/// boundary.method=M`, 2026-12-18, after the relaxation stopped holding the run's walls beside its
+/// own: Monaghan & Kos walls, 15 130 boundary particles, estimate 12.5 MiB against a peak of 12.4
+/// MiB; Adami walls, 16 332 wall particles, peak 12.6 MiB, against 13.8 MiB when each counted twice
+/// the first figure besides, for the walls' surface particles.)
 pub fn bytes_per_boundary_particle(dim: usize, filled: bool) -> usize {
     let surface = 16 * dim + 24;
     if filled {

@@ -105,7 +105,8 @@ impl<const D: usize> Snapshot<D> {
         copy(kept.alpha, &mut self.alpha, &p.alpha, scalar);
     }
 
-    /// The copy as particles in double precision (the fields not kept empty).
+    /// The copy as particles in double precision (the fields not kept empty), made for the
+    /// frame a failed step writes.
     pub fn to_particles(&self) -> Particles<D> {
         let vector = |v: &[f32; D]| Vector::<D>::from_fn(|d, _| f64::from(v[d]));
         let scalar = |s: &f32| f64::from(*s);

@@ -35,7 +35,7 @@ pub struct Rates<const D: usize> {
     pub drho: Vec<f64>,
     /// XSPH correction to `dr/dt`, already multiplied by `epsilon`; empty with XSPH off.
     pub xsph: Vec<Vector<D>>,
-    /// Per chunk of [`PAIR_CHUNK`] particles, the largest `c_a + h |v_ab . r_ab| / (r^2 +
+    /// Per chunk of the pass (512 particles), the largest `c_a + h |v_ab . r_ab| / (r^2 +
     /// eta^2)` (the sound speed plus the largest viscous rate over `a`'s neighbours) of its
     /// particles: all that the time step's sound and viscous condition needs.
     pub signal: Vec<f64>,

@@ -28,6 +28,14 @@ fn options(dir: &Path) -> RunOptions {
     }
 }
 
+/// The error a run of `scene` is refused with (into a fresh directory).
+fn refusal(scene: &seawall_case::Scene<2>) -> String {
+    let dir = tempfile::tempdir().unwrap();
+    run(&mut scene.clone(), &options(dir.path()), &mut |_| {})
+        .expect_err("refused")
+        .to_string()
+}
+
 fn summary(dir: &Path) -> serde_json::Value {
     serde_json::from_str(&fs::read_to_string(dir.join("summary.json")).expect("summary.json"))
         .expect("valid JSON")
@@ -331,10 +339,7 @@ fn fluid_outside_the_tank_is_refused_before_the_run() {
         "fluid_regions[0].max=[0.4, 0.1143]",
     ];
     let scene = case("dam_break_2d.yaml", &sets).build::<2>().unwrap();
-    let dir = tempfile::tempdir().unwrap();
-    let err = run(&mut scene.clone(), &options(dir.path()), &mut |_| {})
-        .expect_err("refused")
-        .to_string();
+    let err = refusal(&scene);
     assert!(err.contains("start outside the tank"), "{err}");
 }
 
@@ -348,10 +353,7 @@ fn adami_walls_that_would_fill_the_fluid_are_refused_before_the_run() {
         "relaxation.gates[0].points=[[0.05715, 0.1715], [0.05715, 0.0]]",
     ];
     let scene = case("dam_break_2d.yaml", &sets).build::<2>().unwrap();
-    let dir = tempfile::tempdir().unwrap();
-    let err = run(&mut scene.clone(), &options(dir.path()), &mut |_| {})
-        .expect_err("refused")
-        .to_string();
+    let err = refusal(&scene);
     assert!(
         err.contains("fill space the fluid occupies") && err.contains("in the other order"),
         "{err}"
@@ -368,10 +370,7 @@ fn a_repulsive_gate_holds_a_column_and_a_wet_bed_apart_with_adami_walls() {
                    {shape: rectangle, min: [0.05715, 0.0], max: [0.3429, 0.01143]}]";
     let sets = ["resolution.dp=0.005715", "boundary.method=adami", regions];
     let scene = case("dam_break_2d.yaml", &sets).build::<2>().unwrap();
-    let dir = tempfile::tempdir().unwrap();
-    let err = run(&mut scene.clone(), &options(dir.path()), &mut |_| {})
-        .expect_err("refused")
-        .to_string();
+    let err = refusal(&scene);
     assert!(err.contains("relaxation.gate_force: monaghan_kos"), "{err}");
 
     let repulsive = [&sets[..], &["relaxation.gate_force=monaghan_kos"]].concat();
@@ -381,6 +380,7 @@ fn a_repulsive_gate_holds_a_column_and_a_wet_bed_apart_with_adami_walls() {
     assert!(scene.positions[..column].iter().all(|p| p[0] < gate));
     assert!(column > 0 && column < scene.positions.len());
     let mut settled = None;
+    let dir = tempfile::tempdir().unwrap();
     run(&mut scene.clone(), &options(dir.path()), &mut |sim| {
         if settled.is_none() {
             settled = Some((sim.time, sim.particles.x.clone(), sim.particles.id.clone()));
@@ -609,10 +609,7 @@ fn a_body_that_starts_in_a_wall_is_refused_naming_it() {
     let scene = good_case("bodies_2d.yaml", &["bodies[0].position=[0.02,0.3]"])
         .build::<2>()
         .unwrap();
-    let dir = tempfile::tempdir().unwrap();
-    let err = run(&mut scene.clone(), &options(dir.path()), &mut |_| {})
-        .expect_err("refused")
-        .to_string();
+    let err = refusal(&scene);
     assert!(
         err.contains("bodies[0] (box)") && err.contains("overlapping a wall"),
         "{err}"
@@ -623,9 +620,7 @@ fn a_body_that_starts_in_a_wall_is_refused_naming_it() {
     )
     .build::<2>()
     .unwrap();
-    let err = run(&mut scene.clone(), &options(dir.path()), &mut |_| {})
-        .expect_err("refused")
-        .to_string();
+    let err = refusal(&scene);
     assert!(
         err.contains("bodies[1] (wedge): shape") && err.contains("degenerate"),
         "{err}"

@@ -1,6 +1,7 @@
 //! The library behind the `seawall` command: running a scene, writing its output, and the
 //! validation cases. The binary (`main.rs`) only parses the command line.
 
+pub mod active_wait;
 pub mod advice;
 pub mod bench;
 pub mod body_output;

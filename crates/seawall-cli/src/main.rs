@@ -5,6 +5,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
+use seawall_cli::active_wait::ActiveWait;
 use seawall_cli::commands::{self, CheckOptions};
 use seawall_cli::run::{self, RunOptions};
 use seawall_cli::{
@@ -162,13 +163,21 @@ fn main() -> ExitCode {
         Command::Check { .. } | Command::Sweep { .. } => None,
     };
     // Run the command itself on a pool thread, so that the parallel loops of each step do
-    // not hand work from the main thread to the pool and back.
+    // not hand work from the main thread to the pool and back, and keep the other threads
+    // polling for work while a run steps (`active_wait`).
+    let steps = matches!(
+        cli.command,
+        Command::Run { .. } | Command::Validate { .. } | Command::Bench { .. }
+    );
     let mut builder = rayon::ThreadPoolBuilder::new();
     if let Some(n) = threads {
         builder = builder.num_threads(n);
     }
     match builder.build() {
-        Ok(pool) => pool.install(|| command(cli.command)),
+        Ok(pool) => pool.install(|| {
+            let _polling = steps.then(ActiveWait::start);
+            command(cli.command)
+        }),
         Err(e) => {
             eprintln!("error: could not start {threads:?} threads: {e}");
             ExitCode::from(2)

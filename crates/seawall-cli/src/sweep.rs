@@ -13,6 +13,7 @@ use std::time::Instant;
 
 use serde_json::Value;
 
+use crate::active_wait::WAIT_POLICY_VAR;
 use crate::run::INTERRUPTED;
 use crate::validation::chart::log_log_chart;
 use crate::{
@@ -730,6 +731,12 @@ fn run_point(
     }
     for s in sets(&opts.varies, values) {
         cmd.arg("--set").arg(s);
+    }
+    // Runs that together ask for more threads than there are cores wait passively, so that
+    // no polling thread takes a core from another run (`active_wait`).
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    if opts.jobs * opts.threads > cores {
+        cmd.env(WAIT_POLICY_VAR, "passive");
     }
     cmd.arg("--threads")
         .arg(opts.threads.to_string())

@@ -20,6 +20,8 @@ const SETS: [&str; 6] = [
 
 fn seawall(args: &[&str]) -> Command {
     let mut c = Command::new(env!("CARGO_BIN_EXE_seawall"));
+    // The tests run side by side: no polling threads taking the cores from each other.
+    c.env("SEAWALL_WAIT", "passive");
     c.args(args)
         .args(SETS)
         .arg("--quiet")

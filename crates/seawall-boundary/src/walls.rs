@@ -199,7 +199,7 @@ where
             return Vec::new();
         }
         x.par_iter()
-            .with_min_len(4096)
+            .with_min_len(seawall_fluid::chunk_len(x.len(), 512))
             .enumerate()
             .filter(|(_, p)| tanks.iter().any(|t| t.spilled(p)))
             .map(|(i, _)| i)

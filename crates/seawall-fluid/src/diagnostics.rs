@@ -11,18 +11,20 @@
 use rayon::prelude::*;
 
 use crate::eos::tait_elastic_energy;
-use crate::{FluidParams, Particles, Vector};
+use crate::{FluidParams, Particles, Vector, chunk_len};
 
-/// Particles per rayon task of the checks (a check is a few comparisons per particle).
-const SCAN_CHUNK: usize = 4096;
+/// The fewest particles per rayon task of the checks (a check is a few comparisons per
+/// particle; [`chunk_len`]).
+const MIN_SCAN_CHUNK: usize = 512;
 
-/// The first index in `0..n` for which `fails` holds. Chunks of [`SCAN_CHUNK`] indices are
+/// The first index in `0..n` for which `fails` holds. Chunks of indices ([`chunk_len`]) are
 /// searched in parallel and each one serially, so that the test costs no more than in a
 /// serial loop (rayon's `position_first` consults shared state at every item).
 pub fn first_failing(n: usize, fails: impl Fn(usize) -> bool + Sync) -> Option<usize> {
-    (0..n.div_ceil(SCAN_CHUNK))
+    let chunk = chunk_len(n, MIN_SCAN_CHUNK);
+    (0..n.div_ceil(chunk))
         .into_par_iter()
-        .find_map_first(|c| (c * SCAN_CHUNK..n.min((c + 1) * SCAN_CHUNK)).find(|&i| fails(i)))
+        .find_map_first(|c| (c * chunk..n.min((c + 1) * chunk)).find(|&i| fails(i)))
 }
 
 /// Total mass `sum m` [kg].
@@ -265,8 +267,9 @@ mod tests {
 
     #[test]
     fn the_first_failing_index_is_found_across_chunks() {
-        let n = 3 * SCAN_CHUNK + 17;
-        for first in [0, 5, SCAN_CHUNK - 1, SCAN_CHUNK, 2 * SCAN_CHUNK + 3, n - 1] {
+        let n = 3 * 4096 + 17;
+        let chunk = chunk_len(n, MIN_SCAN_CHUNK);
+        for first in [0, 5, chunk - 1, chunk, 2 * chunk + 3, n - 1] {
             // Every index from `first` on fails, and one more in the last chunk.
             let fails = |i: usize| i >= first || i == n - 2;
             assert_eq!(first_failing(n, fails), Some(first.min(n - 2)));

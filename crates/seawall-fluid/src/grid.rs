@@ -7,10 +7,10 @@
 
 use rayon::prelude::*;
 
-use crate::Vector;
+use crate::{Vector, chunk_len};
 
-/// Points per rayon task of the grid build.
-const CHUNK: usize = 16384;
+/// The fewest points per rayon task of the grid build ([`chunk_len`]).
+const MIN_CHUNK: usize = 1024;
 
 /// A cell grid over a set of points sorted by cell.
 #[derive(Clone, Debug)]
@@ -35,9 +35,10 @@ impl<const D: usize> CellGrid<D> {
                 Vector::<D>::repeat(f64::NEG_INFINITY),
             )
         };
+        let chunk = chunk_len(x.len(), MIN_CHUNK);
         let (mut lo, mut hi) = x
             .par_iter()
-            .with_min_len(CHUNK)
+            .with_min_len(chunk)
             .fold(none, |(lo, hi), p| (lo.inf(p), hi.sup(p)))
             .reduce(none, |a, b| (a.0.inf(&b.0), a.1.sup(&b.1)));
         if x.is_empty() {
@@ -59,7 +60,7 @@ impl<const D: usize> CellGrid<D> {
         let ncells: usize = dims.iter().product();
         let cells: Vec<u32> = x
             .par_iter()
-            .with_min_len(CHUNK)
+            .with_min_len(chunk)
             .map(|p| grid.cell_of(p) as u32)
             .collect();
         let mut count = vec![0u32; ncells + 1];

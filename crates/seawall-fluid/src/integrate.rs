@@ -17,6 +17,7 @@ use std::time::Instant;
 
 use rayon::prelude::*;
 
+use crate::chunk_len;
 use crate::diagnostics::{Criterion, first_invalid, lift};
 use crate::dispatch::{PassInputs, fluid_pass};
 use crate::grid::CellGrid;
@@ -26,9 +27,9 @@ use crate::scheme::{Rates, Switch, summation_density_pass};
 use crate::timestep::stable_dt;
 use crate::{DensityMode, FluidParams, IntegratorKind, Particles, Vector};
 
-/// Particles per rayon task of the integrator's loops (each task a plain loop that the
-/// compiler inlines).
-const STEP_CHUNK: usize = 4096;
+/// The fewest particles per rayon task of the integrator's loops (each task a plain loop
+/// that the compiler inlines; [`chunk_len`]).
+const MIN_STEP_CHUNK: usize = 512;
 
 /// Forces from outside the fluid (walls, bodies), added to the fluid accelerations, and
 /// the state of whatever exerts them (rigid bodies), which the fluid's integrator advances
@@ -331,14 +332,15 @@ impl<const D: usize> Simulation<D> {
     fn leapfrog(&mut self, ext: &mut dyn ExternalForces<D>) {
         let dt = self.dt;
         let continuity = self.params.density == DensityMode::Continuity;
+        let chunk = chunk_len(self.particles.len(), MIN_STEP_CHUNK);
         let Particles { x, v, rho, .. } = &mut self.particles;
         let r = &self.rates;
-        x.par_chunks_mut(STEP_CHUNK)
-            .zip(v.par_chunks_mut(STEP_CHUNK))
-            .zip(rho.par_chunks_mut(STEP_CHUNK))
+        x.par_chunks_mut(chunk)
+            .zip(v.par_chunks_mut(chunk))
+            .zip(rho.par_chunks_mut(chunk))
             .enumerate()
             .for_each(|(c, ((x, v), rho))| {
-                let first = c * STEP_CHUNK;
+                let first = c * chunk;
                 for i in 0..x.len() {
                     v[i] += r.acc[first + i] * (0.5 * dt);
                     if continuity {
@@ -361,11 +363,11 @@ impl<const D: usize> Simulation<D> {
         }
         let (p, r) = (&self.particles, &self.rates);
         self.v_pred
-            .par_chunks_mut(STEP_CHUNK)
-            .zip(self.rho_pred.par_chunks_mut(STEP_CHUNK))
+            .par_chunks_mut(chunk)
+            .zip(self.rho_pred.par_chunks_mut(chunk))
             .enumerate()
             .for_each(|(c, (vp, rp))| {
-                let first = c * STEP_CHUNK;
+                let first = c * chunk;
                 for i in 0..vp.len() {
                     let j = first + i;
                     vp[i] = p.v[j] + r.acc[j] * (0.5 * dt);
@@ -385,11 +387,11 @@ impl<const D: usize> Simulation<D> {
         (self.v_pred, self.rho_pred, self.alpha_pred) = (vp, rp, ap);
         let Particles { v, rho, .. } = &mut self.particles;
         let r = &self.rates;
-        v.par_chunks_mut(STEP_CHUNK)
-            .zip(rho.par_chunks_mut(STEP_CHUNK))
+        v.par_chunks_mut(chunk)
+            .zip(rho.par_chunks_mut(chunk))
             .enumerate()
             .for_each(|(c, (v, rho))| {
-                let first = c * STEP_CHUNK;
+                let first = c * chunk;
                 for i in 0..v.len() {
                     v[i] += r.acc[first + i] * (0.5 * dt);
                     if continuity {
@@ -607,9 +609,10 @@ fn drift_velocity<const D: usize>(v: Vector<D>, xsph: &[Vector<D>], i: usize) ->
 /// `alpha += tau * d alpha/dt` for the variable viscosity (nothing without one: `alpha` is
 /// then empty).
 fn kick_alpha(alpha: &mut [f64], switch: &[Switch], tau: f64) {
+    let chunk = chunk_len(alpha.len(), MIN_STEP_CHUNK);
     alpha
-        .par_chunks_mut(STEP_CHUNK)
-        .zip(switch.par_chunks(STEP_CHUNK))
+        .par_chunks_mut(chunk)
+        .zip(switch.par_chunks(chunk))
         .for_each(|(alpha, switch)| {
             for (a, s) in alpha.iter_mut().zip(switch) {
                 *a += tau * s.dalpha;

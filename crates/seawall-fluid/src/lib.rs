@@ -5,6 +5,7 @@
 //! walls: boundary forces enter through the [`ExternalForces`] trait.
 
 pub mod checkpoint;
+pub mod chunks;
 pub mod diagnostics;
 mod dispatch;
 pub mod eos;
@@ -21,6 +22,7 @@ pub mod selection;
 pub mod timestep;
 pub mod waves;
 
+pub use chunks::chunk_len;
 pub use integrate::{
     ExternalForces, FluidView, NoExternalForces, PhaseTimes, Simulation, StepError,
 };

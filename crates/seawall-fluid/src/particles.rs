@@ -130,14 +130,14 @@ fn copy<S: Sync, T: Send>(
     convert: impl Fn(&S) -> T + Sync,
 ) {
     use rayon::prelude::*;
-    const CHUNK: usize = 16384;
+    let chunk = crate::chunk_len(src.len(), 1024);
     if !kept {
         *dst = Vec::new();
     } else if dst.len() != src.len() {
         *dst = src.iter().map(convert).collect();
     } else {
-        dst.par_chunks_mut(CHUNK)
-            .zip(src.par_chunks(CHUNK))
+        dst.par_chunks_mut(chunk)
+            .zip(src.par_chunks(chunk))
             .for_each(|(d, s)| {
                 for (d, s) in d.iter_mut().zip(s) {
                     *d = convert(s);

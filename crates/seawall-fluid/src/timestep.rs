@@ -5,10 +5,10 @@
 
 use rayon::prelude::*;
 
-use crate::Vector;
+use crate::{Vector, chunk_len};
 
-/// Particles per rayon task of the reductions.
-const MIN_CHUNK: usize = 4096;
+/// The fewest particles per rayon task of the reduction ([`chunk_len`]).
+const MIN_CHUNK: usize = 512;
 
 /// The stable time step for accelerations `acc` and signal speeds `signal` (maxima of the
 /// sound speed plus the viscous rate `c_a + max_b h |v_ab . r_ab| / (r_ab^2 + 0.01 h^2)`,
@@ -19,7 +19,7 @@ const MIN_CHUNK: usize = 4096;
 pub fn stable_dt<const D: usize>(h: f64, cfl: f64, acc: &[Vector<D>], signal: &[f64]) -> f64 {
     let amax = acc
         .par_iter()
-        .with_min_len(MIN_CHUNK)
+        .with_min_len(chunk_len(acc.len(), MIN_CHUNK))
         .map(|a| a.norm_squared())
         .reduce(|| 0.0, f64::max)
         .sqrt();

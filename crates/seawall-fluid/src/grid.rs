@@ -22,6 +22,58 @@ pub struct CellGrid<const D: usize> {
     cell_start: Vec<u32>,
 }
 
+/// The smallest and largest coordinates of a set of points, per axis.
+struct Bounds<const D: usize>([f64; D], [f64; D]);
+
+impl<const D: usize> Bounds<D> {
+    fn empty() -> Self {
+        Self([f64::INFINITY; D], [f64::NEG_INFINITY; D])
+    }
+
+    fn union(self, other: Self) -> Self {
+        Self(
+            std::array::from_fn(|d| self.0[d].min(other.0[d])),
+            std::array::from_fn(|d| self.1[d].max(other.1[d])),
+        )
+    }
+
+    /// The bounds as points, both the origin for no points.
+    fn or_zero(self) -> (Vector<D>, Vector<D>) {
+        if self.0[0] > self.1[0] {
+            (Vector::zeros(), Vector::zeros())
+        } else {
+            (Vector::from(self.0), Vector::from(self.1))
+        }
+    }
+}
+
+/// The bounds of `x`, from [`LANES`] running minima and maxima per axis (one chain of
+/// dependent comparisons would take a few cycles per point; these vectorise).
+fn bounds<const D: usize>(x: &[Vector<D>]) -> Bounds<D> {
+    const LANES: usize = 8;
+    let mut lo = [[f64::INFINITY; LANES]; D];
+    let mut hi = [[f64::NEG_INFINITY; LANES]; D];
+    let mut blocks = x.chunks_exact(LANES);
+    for block in &mut blocks {
+        for d in 0..D {
+            for (l, p) in block.iter().enumerate() {
+                lo[d][l] = lo[d][l].min(p[d]);
+                hi[d][l] = hi[d][l].max(p[d]);
+            }
+        }
+    }
+    for (l, p) in blocks.remainder().iter().enumerate() {
+        for d in 0..D {
+            lo[d][l] = lo[d][l].min(p[d]);
+            hi[d][l] = hi[d][l].max(p[d]);
+        }
+    }
+    Bounds(
+        std::array::from_fn(|d| lo[d].iter().fold(f64::INFINITY, |m, &c| m.min(c))),
+        std::array::from_fn(|d| hi[d].iter().fold(f64::NEG_INFINITY, |m, &c| m.max(c))),
+    )
+}
+
 impl<const D: usize> CellGrid<D> {
     /// Sort `x` into cells of size `cell`. Returns the grid and the order (new index `k`
     /// holds old index `order[k]`) in which the points must be stored for it to apply.
@@ -29,22 +81,12 @@ impl<const D: usize> CellGrid<D> {
     pub fn build(x: &[Vector<D>], cell: f64) -> (Self, Vec<u32>) {
         // The bounding box and each point's cell in parallel (a minimum and a maximum do not
         // depend on the order); the counting sort itself is serial.
-        let none = || {
-            (
-                Vector::<D>::repeat(f64::INFINITY),
-                Vector::<D>::repeat(f64::NEG_INFINITY),
-            )
-        };
         let chunk = chunk_len(x.len(), MIN_CHUNK);
-        let (mut lo, mut hi) = x
-            .par_iter()
-            .with_min_len(chunk)
-            .fold(none, |(lo, hi), p| (lo.inf(p), hi.sup(p)))
-            .reduce(none, |a, b| (a.0.inf(&b.0), a.1.sup(&b.1)));
-        if x.is_empty() {
-            lo = Vector::zeros();
-            hi = Vector::zeros();
-        }
+        let (lo, hi) = x
+            .par_chunks(chunk)
+            .map(bounds)
+            .reduce(Bounds::empty, Bounds::union)
+            .or_zero();
         // One empty cell of padding on each side keeps the 3^D stencil inside the grid.
         let origin = lo - Vector::repeat(cell);
         let mut dims = [0usize; D];

@@ -165,30 +165,45 @@ impl std::fmt::Display for Criterion {
     }
 }
 
-/// The first particle (in storage order) that fails a check, with the criterion:
-/// non-finite values, density outside the band, position outside `domain` (if given).
-pub fn first_invalid<const D: usize>(
-    p: &Particles<D>,
-    rho0: f64,
-    band: f64,
-    domain: Option<&([f64; D], [f64; D])>,
-) -> Option<(usize, Criterion)> {
-    let (lo, hi) = (rho0 / band, rho0 * band);
-    let invalid = |i: usize| {
-        let finite = p.x[i].iter().all(|c| c.is_finite())
-            && p.v[i].iter().all(|c| c.is_finite())
-            && p.rho[i].is_finite();
+/// What a particle must satisfy after each step: finite values, a density within
+/// `rho0 / band .. rho0 * band`, and a position inside `domain` (if given).
+#[derive(Clone, Copy, Debug)]
+pub struct Validity<'a, const D: usize> {
+    /// The reference density [kg/m^3].
+    pub rho0: f64,
+    /// The density band's factor.
+    pub band: f64,
+    /// The domain's lower and upper corner, if the run has one.
+    pub domain: Option<&'a ([f64; D], [f64; D])>,
+}
+
+impl<'a, const D: usize> Validity<'a, D> {
+    /// The checks of a run with `params` in `domain`.
+    pub fn of(params: &FluidParams<D>, domain: Option<&'a ([f64; D], [f64; D])>) -> Self {
+        Self {
+            rho0: params.rho0,
+            band: params.density_band,
+            domain,
+        }
+    }
+
+    /// The first check a particle at `x` with velocity `v` and density `rho` fails, in the
+    /// order: non-finite values, density band, domain.
+    #[inline]
+    pub fn failure(&self, x: &Vector<D>, v: &Vector<D>, rho: f64) -> Option<Criterion> {
+        let finite =
+            x.iter().all(|c| c.is_finite()) && v.iter().all(|c| c.is_finite()) && rho.is_finite();
         if !finite {
             return Some(Criterion::NonFinite);
         }
-        if p.rho[i] < lo || p.rho[i] > hi {
+        if rho < self.rho0 / self.band || rho > self.rho0 * self.band {
             return Some(Criterion::DensityBand {
-                rho: p.rho[i],
-                band,
+                rho,
+                band: self.band,
             });
         }
-        if let Some((a, b)) = domain
-            && (0..D).any(|d| p.x[i][d] < a[d] || p.x[i][d] > b[d])
+        if let Some((a, b)) = self.domain
+            && (0..D).any(|d| x[d] < a[d] || x[d] > b[d])
         {
             let pad = |c: &[f64; D]| lift(&Vector::<D>::from(*c));
             return Some(Criterion::OutsideDomain {
@@ -197,8 +212,22 @@ pub fn first_invalid<const D: usize>(
             });
         }
         None
-    };
-    first_failing(p.len(), |i| invalid(i).is_some()).and_then(|i| invalid(i).map(|c| (i, c)))
+    }
+
+    /// The criterion particle `i` of `p` fails, if any.
+    pub fn failure_of(&self, p: &Particles<D>, i: usize) -> Option<Criterion> {
+        self.failure(&p.x[i], &p.v[i], p.rho[i])
+    }
+}
+
+/// The first particle (in storage order) that fails a check of `validity`, with the
+/// criterion.
+pub fn first_invalid<const D: usize>(
+    p: &Particles<D>,
+    validity: &Validity<'_, D>,
+) -> Option<(usize, Criterion)> {
+    first_failing(p.len(), |i| validity.failure_of(p, i).is_some())
+        .and_then(|i| validity.failure_of(p, i).map(|c| (i, c)))
 }
 
 #[cfg(test)]
@@ -281,23 +310,28 @@ mod tests {
     #[test]
     fn first_invalid_names_each_criterion_and_the_first_offender() {
         let p = three();
+        let check = |band, domain| Validity {
+            rho0: 1000.0,
+            band,
+            domain,
+        };
         let domain = ([-2.0, -2.0], [2.0, 3.0]);
-        assert_eq!(first_invalid(&p, 1000.0, 2.0, Some(&domain)), None);
+        assert_eq!(first_invalid(&p, &check(2.0, Some(&domain))), None);
         let mut nan = p.clone();
         nan.v[2][0] = f64::NAN;
         nan.rho[1] = f64::INFINITY;
         assert_eq!(
-            first_invalid(&nan, 1000.0, 2.0, None),
+            first_invalid(&nan, &check(2.0, None)),
             Some((1, Criterion::NonFinite))
         );
         // A band of 1.005 holds rho0 but not 1.01 rho0.
         assert!(matches!(
-            first_invalid(&p, 1000.0, 1.005, None),
+            first_invalid(&p, &check(1.005, None)),
             Some((1, Criterion::DensityBand { .. }))
         ));
         let narrow = ([-2.0, -2.0], [2.0, 1.0]);
         assert!(matches!(
-            first_invalid(&p, 1000.0, 2.0, Some(&narrow)),
+            first_invalid(&p, &check(2.0, Some(&narrow))),
             Some((1, Criterion::OutsideDomain { .. }))
         ));
     }

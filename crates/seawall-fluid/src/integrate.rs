@@ -18,13 +18,13 @@ use std::time::Instant;
 use rayon::prelude::*;
 
 use crate::chunk_len;
-use crate::diagnostics::{Criterion, first_invalid, lift};
+use crate::diagnostics::{Criterion, Validity, first_invalid, lift};
 use crate::dispatch::{PassInputs, fluid_pass};
 use crate::grid::CellGrid;
 use crate::kernel::{CubicSpline, Gaussian, Kernel, KernelKind, WendlandC2};
 use crate::particles::{Kept, Snapshot, permute, permute_via, retain};
 use crate::scheme::{Rates, Switch, summation_density_pass};
-use crate::timestep::stable_dt;
+use crate::timestep::{stable_dt, stable_dt_of_maxima};
 use crate::{DensityMode, FluidParams, IntegratorKind, Particles, Vector};
 
 /// The fewest particles per rayon task of the integrator's loops (each task a plain loop
@@ -274,7 +274,8 @@ impl<const D: usize> Simulation<D> {
         let p = &self.particles;
         let (v, rho, alpha) = (p.v.clone(), p.rho.clone(), p.alpha.clone());
         self.evaluate(ext, &v, &rho, &alpha);
-        self.dt = self.next_dt(ext);
+        let r = &self.rates;
+        self.dt = stable_dt(self.params.h, self.params.cfl, &r.acc, &r.signal).min(ext.max_dt());
         if self.dt_floor == 0.0 {
             self.dt_floor = 1e-6 * self.dt;
         }
@@ -298,14 +299,19 @@ impl<const D: usize> Simulation<D> {
 
     fn step_inner(&mut self, ext: &mut dyn ExternalForces<D>) -> Result<(), StepError> {
         self.last_good.copy_from(&self.particles, self.kept);
-        match self.params.integrator {
+        let scan = match self.params.integrator {
             IntegratorKind::Leapfrog => self.leapfrog(ext),
-            IntegratorKind::PredictorCorrector => self.predictor_corrector(ext),
-        }
+            IntegratorKind::PredictorCorrector => {
+                self.predictor_corrector(ext);
+                self.scan()
+            }
+        };
         self.time += self.dt;
         self.step += 1;
-        self.check(ext)?;
-        self.dt = self.next_dt(ext);
+        self.check(ext, scan.failing)?;
+        let signal = &self.rates.signal;
+        self.dt =
+            stable_dt_of_maxima(self.params.h, self.params.cfl, scan.a2, signal).min(ext.max_dt());
         if self.dt < self.dt_floor || !self.dt.is_finite() {
             let (i, _) = self
                 .rates
@@ -329,7 +335,9 @@ impl<const D: usize> Simulation<D> {
         Ok(())
     }
 
-    fn leapfrog(&mut self, ext: &mut dyn ExternalForces<D>) {
+    /// Kick, drift, evaluate, kick; the last loop also finds the first particle that fails
+    /// a check and the largest `|a|^2` (one pass over the particles instead of three).
+    fn leapfrog(&mut self, ext: &mut dyn ExternalForces<D>) -> StepScan {
         let dt = self.dt;
         let continuity = self.params.density == DensityMode::Continuity;
         let chunk = chunk_len(self.particles.len(), MIN_STEP_CHUNK);
@@ -385,22 +393,50 @@ impl<const D: usize> Simulation<D> {
         );
         self.evaluate(ext, &vp, &rp, &ap);
         (self.v_pred, self.rho_pred, self.alpha_pred) = (vp, rp, ap);
-        let Particles { v, rho, .. } = &mut self.particles;
-        let r = &self.rates;
-        v.par_chunks_mut(chunk)
+        let validity = Validity::of(&self.params, self.domain.as_ref());
+        let Particles { x, v, rho, .. } = &mut self.particles;
+        let (x, r) = (&*x, &self.rates);
+        let scan = v
+            .par_chunks_mut(chunk)
             .zip(rho.par_chunks_mut(chunk))
             .enumerate()
-            .for_each(|(c, (v, rho))| {
+            .map(|(c, (v, rho))| {
                 let first = c * chunk;
+                let mut scan = StepScan::NONE;
                 for i in 0..v.len() {
-                    v[i] += r.acc[first + i] * (0.5 * dt);
+                    let j = first + i;
+                    v[i] += r.acc[j] * (0.5 * dt);
                     if continuity {
-                        rho[i] += 0.5 * dt * r.drho[first + i];
+                        rho[i] += 0.5 * dt * r.drho[j];
+                    }
+                    scan.a2 = scan.a2.max(r.acc[j].norm_squared());
+                    if scan.failing.is_none() && validity.failure(&x[j], &v[i], rho[i]).is_some() {
+                        scan.failing = Some(j);
                     }
                 }
-            });
+                scan
+            })
+            .reduce(|| StepScan::NONE, StepScan::merge);
         kick_alpha(&mut self.particles.alpha, &self.rates.switch, 0.5 * dt);
         ext.kick(0.5 * dt);
+        scan
+    }
+
+    /// What [`Self::leapfrog`]'s last loop finds, from the state after a step of the
+    /// predictor-corrector.
+    fn scan(&self) -> StepScan {
+        let a2 = self
+            .rates
+            .acc
+            .par_iter()
+            .with_min_len(chunk_len(self.rates.acc.len(), MIN_STEP_CHUNK))
+            .map(|a| a.norm_squared())
+            .reduce(|| 0.0, f64::max);
+        let validity = Validity::of(&self.params, self.domain.as_ref());
+        StepScan {
+            failing: first_invalid(&self.particles, &validity).map(|(i, _)| i),
+            a2,
+        }
     }
 
     fn predictor_corrector(&mut self, ext: &mut dyn ExternalForces<D>) {
@@ -562,23 +598,16 @@ impl<const D: usize> Simulation<D> {
         t0.elapsed().as_secs_f64() / passes.max(1) as f64
     }
 
-    fn next_dt(&self, ext: &dyn ExternalForces<D>) -> f64 {
-        let r = &self.rates;
-        stable_dt(self.params.h, self.params.cfl, &r.acc, &r.signal).min(ext.max_dt())
-    }
-
-    fn check(&self, ext: &dyn ExternalForces<D>) -> Result<(), StepError> {
-        let p = &self.params;
-        let invalid = first_invalid(
-            &self.particles,
-            p.rho0,
-            p.density_band,
-            self.domain.as_ref(),
-        )
-        .or_else(|| {
-            ext.penetration(&self.particles.x)
-                .map(|(i, boundary)| (i, Criterion::Penetration { boundary }))
-        });
+    /// The step's checks: the particle `failing` found (the first to fail, if any), then
+    /// the boundaries' penetration check.
+    fn check(&self, ext: &dyn ExternalForces<D>, failing: Option<usize>) -> Result<(), StepError> {
+        let validity = Validity::of(&self.params, self.domain.as_ref());
+        let invalid = failing
+            .and_then(|i| validity.failure_of(&self.particles, i).map(|c| (i, c)))
+            .or_else(|| {
+                ext.penetration(&self.particles.x)
+                    .map(|(i, boundary)| (i, Criterion::Penetration { boundary }))
+            });
         match invalid {
             Some((i, criterion)) => Err(self.error(i, criterion)),
             None => Ok(()),
@@ -592,6 +621,34 @@ impl<const D: usize> Simulation<D> {
             particle: self.particles.id[i],
             position: lift(&self.particles.x[i]),
             criterion,
+        }
+    }
+}
+
+/// What a step's last pass over the particles finds for the checks and the next time step.
+#[derive(Clone, Copy, Debug)]
+struct StepScan {
+    /// The first particle (in storage order) that fails a check of [`Validity`].
+    failing: Option<usize>,
+    /// The largest `|a|^2`.
+    a2: f64,
+}
+
+impl StepScan {
+    const NONE: Self = Self {
+        failing: None,
+        a2: 0.0,
+    };
+
+    /// The scan of two sets of particles together.
+    fn merge(self, other: Self) -> Self {
+        let failing = match (self.failing, other.failing) {
+            (Some(a), Some(b)) => Some(a.min(b)),
+            (a, b) => a.or(b),
+        };
+        Self {
+            failing,
+            a2: self.a2.max(other.a2),
         }
     }
 }

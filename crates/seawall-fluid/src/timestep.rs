@@ -12,17 +12,22 @@ const MIN_CHUNK: usize = 512;
 
 /// The stable time step for accelerations `acc` and signal speeds `signal` (maxima of the
 /// sound speed plus the viscous rate `c_a + max_b h |v_ab . r_ab| / (r_ab^2 + 0.01 h^2)`,
-/// over any grouping of the particles). The largest `|a|^2` and signal are found first (a
-/// maximum does not depend on the order, so on the thread count), then `dt_cv = h /
-/// max(signal)`: the same value as the smallest `h / (c + vis)`, since a rounded division
-/// falls as its divisor grows.
+/// over any grouping of the particles): [`stable_dt_of_maxima`] with the largest `|a|^2`.
 pub fn stable_dt<const D: usize>(h: f64, cfl: f64, acc: &[Vector<D>], signal: &[f64]) -> f64 {
-    let amax = acc
+    let a2 = acc
         .par_iter()
         .with_min_len(chunk_len(acc.len(), MIN_CHUNK))
         .map(|a| a.norm_squared())
-        .reduce(|| 0.0, f64::max)
-        .sqrt();
+        .reduce(|| 0.0, f64::max);
+    stable_dt_of_maxima(h, cfl, a2, signal)
+}
+
+/// The stable time step from the largest `|a|^2`, `a2`, and the signal speeds: `dt_f =
+/// sqrt(h / sqrt(a2))` and `dt_cv = h / max(signal)`, the same value as the smallest
+/// `h / (c + vis)`, since a rounded division falls as its divisor grows (a maximum does not
+/// depend on the order, so neither on the thread count).
+pub fn stable_dt_of_maxima(h: f64, cfl: f64, a2: f64, signal: &[f64]) -> f64 {
+    let amax = a2.sqrt();
     let dt_f = if amax > 0.0 {
         (h / amax).sqrt()
     } else {

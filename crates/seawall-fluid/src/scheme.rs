@@ -35,9 +35,10 @@ pub struct Rates<const D: usize> {
     pub drho: Vec<f64>,
     /// XSPH correction to `dr/dt`, already multiplied by `epsilon`; empty with XSPH off.
     pub xsph: Vec<Vector<D>>,
-    /// Per chunk of the pass (512 particles), the largest `c_a + h |v_ab . r_ab| / (r^2 +
-    /// eta^2)` (the sound speed plus the largest viscous rate over `a`'s neighbours) of its
-    /// particles: all that the time step's sound and viscous condition needs.
+    /// Per chunk of the pass (128 to 512 particles), the largest `c_a + h |v_ab . r_ab| /
+    /// (r^2 + eta^2)` (the sound speed plus the largest viscous rate over `a`'s neighbours)
+    /// of its particles: all that the time step's sound and viscous condition needs. Sized
+    /// by the pass.
     pub signal: Vec<f64>,
     /// `P / rho^2` [m^5/(kg s^2)], with `P` from the EOS at the evaluated density.
     pub p_rho2: Vec<f64>,
@@ -80,7 +81,6 @@ impl<const D: usize> Rates<D> {
         } else {
             self.xsph = Vec::new();
         }
-        self.signal.resize(n.div_ceil(PAIR_CHUNK), 0.0);
         self.p_rho2.resize(n, 0.0);
         self.c.resize(n, 0.0);
         if !self.switch.is_empty() {
@@ -117,9 +117,24 @@ pub fn summation_density_pass<K: Kernel, const D: usize>(
         });
 }
 
-/// Particles per rayon task of the fused pass (a task packs the candidates of each cell
-/// it visits, so a task spans several cells).
-const PAIR_CHUNK: usize = 512;
+/// The most particles per chunk of the fused pass ([`pair_chunk`]; a rayon task packs the
+/// candidates of each cell it visits, so a chunk spans several cells).
+const MAX_PAIR_CHUNK: usize = 512;
+
+/// The fewest particles per chunk of the fused pass on more than one thread.
+const MIN_PAIR_CHUNK: usize = 128;
+
+/// Particles per chunk of the fused pass over `n` particles: [`MAX_PAIR_CHUNK`] on one
+/// thread; on more, about 32 chunks per thread within [`MIN_PAIR_CHUNK`] and
+/// [`MAX_PAIR_CHUNK`], so that the threads finish a small scene's pass together (a thread
+/// left waiting for the other's last chunk soon sleeps, and waking it took 60–200 µs on the
+/// 2-core VM of `docs/performance.md`, session 16: more than a chunk of 512 in 2D).
+fn pair_chunk(n: usize) -> usize {
+    match rayon::current_num_threads() {
+        0 | 1 => MAX_PAIR_CHUNK,
+        t => (n / (32 * t)).clamp(MIN_PAIR_CHUNK, MAX_PAIR_CHUNK),
+    }
+}
 
 /// [`LANES`] candidate neighbours as struct-of-arrays, so that the pair loop works on
 /// whole vectors. Padding lanes lie at [`PAD_X`] with zero mass, velocity, pressure and
@@ -706,7 +721,7 @@ fn effective_alpha<const D: usize>(
         });
 }
 
-/// The outputs of one chunk of [`PAIR_CHUNK`] particles of the fused pass.
+/// The outputs of one chunk of particles of the fused pass ([`pair_chunk`]).
 struct ChunkOut<'a, const D: usize> {
     acc: &'a mut [Vector<D>],
     drho: &'a mut [f64],
@@ -719,22 +734,25 @@ struct ChunkOut<'a, const D: usize> {
 }
 
 /// Run `chunk(candidates, first particle, outputs)` over the particles in chunks of
-/// [`PAIR_CHUNK`], in parallel. Not generic over the kernel and the terms, so that rayon's
-/// machinery is compiled once per dimension rather than once per variant of the pass.
+/// [`pair_chunk`] (`signal` sized to one entry per chunk), in parallel. Not generic over the
+/// kernel and the terms, so that rayon's machinery is compiled once per dimension rather
+/// than once per variant of the pass.
 fn for_each_chunk<const D: usize>(
     acc: &mut [Vector<D>],
     drho: &mut [f64],
     xsph: Option<&mut Vec<Vector<D>>>,
-    signal: &mut [f64],
+    signal: &mut Vec<f64>,
     switch: Option<&mut Vec<Switch>>,
     chunk: &(dyn Fn(&mut Candidates<D>, usize, ChunkOut<'_, D>) + Sync),
 ) {
-    let chunks = acc.len().div_ceil(PAIR_CHUNK);
-    acc.par_chunks_mut(PAIR_CHUNK)
-        .zip(drho.par_chunks_mut(PAIR_CHUNK))
-        .zip(optional_chunks(xsph, chunks))
+    let len = pair_chunk(acc.len());
+    let chunks = acc.len().div_ceil(len);
+    signal.resize(chunks, 0.0);
+    acc.par_chunks_mut(len)
+        .zip(drho.par_chunks_mut(len))
+        .zip(optional_chunks(xsph, len, chunks))
         .zip(signal.par_iter_mut())
-        .zip(optional_chunks(switch, chunks))
+        .zip(optional_chunks(switch, len, chunks))
         .enumerate()
         .for_each_init(
             Candidates::new,
@@ -746,18 +764,19 @@ fn for_each_chunk<const D: usize>(
                     signal,
                     switch,
                 };
-                chunk(cand, i * PAIR_CHUNK, out);
+                chunk(cand, i * len, out);
             },
         );
 }
 
-/// The `chunks` chunks of [`PAIR_CHUNK`] of an optional output, or as many `None`s.
+/// The `chunks` chunks of `len` of an optional output, or as many `None`s.
 fn optional_chunks<T: Send>(
     data: Option<&mut Vec<T>>,
+    len: usize,
     chunks: usize,
 ) -> impl IndexedParallelIterator<Item = Option<&mut [T]>> {
     match data {
-        Some(d) => rayon::iter::Either::Left(d.par_chunks_mut(PAIR_CHUNK).map(Some)),
+        Some(d) => rayon::iter::Either::Left(d.par_chunks_mut(len).map(Some)),
         None => rayon::iter::Either::Right((0..chunks).into_par_iter().map(|_| None)),
     }
 }

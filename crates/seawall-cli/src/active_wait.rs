@@ -27,11 +27,14 @@ pub struct ActiveWait {
 
 impl ActiveWait {
     /// Start polling on the pool's other threads. `None` (nothing started) outside a pool,
-    /// in a pool of one thread, or with [`WAIT_POLICY_VAR`] set to `passive`.
+    /// in a pool of one thread or of more threads than cores (polling threads would take
+    /// the cores from the one with work), or with [`WAIT_POLICY_VAR`] set to `passive`.
     pub fn start() -> Option<Self> {
         let me = rayon::current_thread_index()?;
         let passive = std::env::var(WAIT_POLICY_VAR).is_ok_and(|v| v == "passive");
-        if rayon::current_num_threads() < 2 || passive {
+        let threads = rayon::current_num_threads();
+        let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+        if threads < 2 || threads > cores || passive {
             return None;
         }
         let stop = Arc::new(AtomicBool::new(false));
@@ -87,19 +90,24 @@ mod tests {
         let (started, sum, threads) = finished
             .recv_timeout(Duration::from_secs(30))
             .expect("the pool finishes its work and is released");
-        assert!(started || std::env::var(WAIT_POLICY_VAR).is_ok());
+        let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+        assert!(started || std::env::var(WAIT_POLICY_VAR).is_ok() || cores < 2);
         assert_eq!(sum, 99_999 * 100_000 / 2);
         assert_eq!(threads, 2);
     }
 
-    /// Nothing to start in a pool of one thread, nor outside a pool.
+    /// Nothing to start in a pool of one thread or of more threads than cores, nor outside
+    /// a pool.
     #[test]
-    fn one_thread_or_no_pool_starts_nothing() {
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(1)
-            .build()
-            .unwrap();
-        assert!(pool.install(ActiveWait::start).is_none());
+    fn one_thread_more_threads_than_cores_or_no_pool_start_nothing() {
+        let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+        for threads in [1, cores + 1] {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            assert!(pool.install(ActiveWait::start).is_none());
+        }
         assert!(ActiveWait::start().is_none());
     }
 }

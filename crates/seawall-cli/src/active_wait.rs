@@ -8,8 +8,9 @@
 //! and 94–253 µs after 50–1000 µs of serial work, longer than on one thread (70–85 µs). A
 //! step has about fifteen such loops with serial work between them (the counting sort, the
 //! walls, the bodies, the time step), so a sleeping pool costs small scenes most of their
-//! second thread. The polling thread keeps its core busy while the main thread writes
-//! output, too.
+//! second thread. The cost of a wake-up varies with the host: an hour later the same loop
+//! took 64–89 µs after serial work. The polling thread keeps its core busy while the main
+//! thread writes output, too.
 
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};

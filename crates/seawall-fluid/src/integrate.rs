@@ -24,7 +24,7 @@ use crate::grid::CellGrid;
 use crate::kernel::{CubicSpline, Gaussian, Kernel, KernelKind, WendlandC2};
 use crate::particles::{Kept, Snapshot, permute, permute_via, retain};
 use crate::scheme::{Rates, Switch, summation_density_pass};
-use crate::timestep::{stable_dt, stable_dt_of_maxima};
+use crate::timestep::{largest_squared, stable_dt_of_maxima};
 use crate::{DensityMode, FluidParams, IntegratorKind, Particles, Vector};
 
 /// The fewest particles per rayon task of the integrator's loops (each task a plain loop
@@ -274,8 +274,7 @@ impl<const D: usize> Simulation<D> {
         let p = &self.particles;
         let (v, rho, alpha) = (p.v.clone(), p.rho.clone(), p.alpha.clone());
         self.evaluate(ext, &v, &rho, &alpha);
-        let r = &self.rates;
-        self.dt = stable_dt(self.params.h, self.params.cfl, &r.acc, &r.signal).min(ext.max_dt());
+        self.dt = self.next_dt(ext, largest_squared(&self.rates.acc));
         if self.dt_floor == 0.0 {
             self.dt_floor = 1e-6 * self.dt;
         }
@@ -309,9 +308,7 @@ impl<const D: usize> Simulation<D> {
         self.time += self.dt;
         self.step += 1;
         self.check(ext, scan.failing)?;
-        let signal = &self.rates.signal;
-        self.dt =
-            stable_dt_of_maxima(self.params.h, self.params.cfl, scan.a2, signal).min(ext.max_dt());
+        self.dt = self.next_dt(ext, scan.a2);
         if self.dt < self.dt_floor || !self.dt.is_finite() {
             let (i, _) = self
                 .rates
@@ -425,18 +422,17 @@ impl<const D: usize> Simulation<D> {
     /// What [`Self::leapfrog`]'s last loop finds, from the state after a step of the
     /// predictor-corrector.
     fn scan(&self) -> StepScan {
-        let a2 = self
-            .rates
-            .acc
-            .par_iter()
-            .with_min_len(chunk_len(self.rates.acc.len(), MIN_STEP_CHUNK))
-            .map(|a| a.norm_squared())
-            .reduce(|| 0.0, f64::max);
         let validity = Validity::of(&self.params, self.domain.as_ref());
         StepScan {
             failing: first_invalid(&self.particles, &validity).map(|(i, _)| i),
-            a2,
+            a2: largest_squared(&self.rates.acc),
         }
+    }
+
+    /// The next time step, from the largest `|a|^2` of the last evaluation's accelerations.
+    fn next_dt(&self, ext: &dyn ExternalForces<D>, a2: f64) -> f64 {
+        let p = &self.params;
+        stable_dt_of_maxima(p.h, p.cfl, a2, &self.rates.signal).min(ext.max_dt())
     }
 
     fn predictor_corrector(&mut self, ext: &mut dyn ExternalForces<D>) {

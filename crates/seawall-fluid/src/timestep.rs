@@ -10,19 +10,17 @@ use crate::{Vector, chunk_len};
 /// The fewest particles per rayon task of the reduction ([`chunk_len`]).
 const MIN_CHUNK: usize = 512;
 
-/// The stable time step for accelerations `acc` and signal speeds `signal` (maxima of the
-/// sound speed plus the viscous rate `c_a + max_b h |v_ab . r_ab| / (r_ab^2 + 0.01 h^2)`,
-/// over any grouping of the particles): [`stable_dt_of_maxima`] with the largest `|a|^2`.
-pub fn stable_dt<const D: usize>(h: f64, cfl: f64, acc: &[Vector<D>], signal: &[f64]) -> f64 {
-    let a2 = acc
-        .par_iter()
+/// The largest `|a|^2` over the accelerations `acc` (0 for none).
+pub fn largest_squared<const D: usize>(acc: &[Vector<D>]) -> f64 {
+    acc.par_iter()
         .with_min_len(chunk_len(acc.len(), MIN_CHUNK))
         .map(|a| a.norm_squared())
-        .reduce(|| 0.0, f64::max);
-    stable_dt_of_maxima(h, cfl, a2, signal)
+        .reduce(|| 0.0, f64::max)
 }
 
-/// The stable time step from the largest `|a|^2`, `a2`, and the signal speeds: `dt_f =
+/// The stable time step from the largest `|a|^2`, `a2` ([`largest_squared`]), and the signal
+/// speeds `signal` (maxima of the sound speed plus the viscous rate `c_a + max_b h |v_ab .
+/// r_ab| / (r_ab^2 + 0.01 h^2)`, over any grouping of the particles): `dt_f =
 /// sqrt(h / sqrt(a2))` and `dt_cv = h / max(signal)`, the same value as the smallest
 /// `h / (c + vis)`, since a rounded division falls as its divisor grows (a maximum does not
 /// depend on the order, so neither on the thread count).
@@ -79,7 +77,7 @@ mod tests {
             .map(|(c, m)| h / (c + m))
             .fold(f64::INFINITY, f64::min);
         assert_eq!(
-            stable_dt(h, cfl, &acc, &signal).to_bits(),
+            stable_dt_of_maxima(h, cfl, largest_squared(&acc), &signal).to_bits(),
             (cfl * dt_f.min(dt_cv)).to_bits()
         );
     }

@@ -9,8 +9,8 @@
 //! step has about fifteen such loops with serial work between them (the counting sort, the
 //! walls, the bodies, the time step), so a sleeping pool costs small scenes most of their
 //! second thread. The cost of a wake-up varies with the host: an hour later the same loop
-//! took 64–89 µs after serial work. The polling thread keeps its core busy while the main
-//! thread writes output, too.
+//! took 64–89 µs after serial work (`cargo bench -p seawall --bench pool_wakeup` measures it).
+//! The polling thread keeps its core busy while the main thread writes output, too.
 
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};

@@ -724,13 +724,13 @@ mod tests {
             .map(|p| fluid.rho0 * g * (depth_h - p[1]) / (fluid.rho0 * fluid.rho0))
             .collect();
         let v = vec![Vector::<2>::zeros(); x.len()];
-        let mass = vec![fluid.rho0 * dp * dp; x.len()];
+        let mass = fluid.rho0 * dp * dp;
         let view = FluidView {
             x: &x,
             v: &v,
             rho: &rho,
             p_rho2: &p_rho2,
-            mass: &mass,
+            mass,
             grid: &grid,
         };
         let floor = WallSpec::Polyline {
@@ -738,7 +738,7 @@ mod tests {
         };
         let pts = fill::<2>(&[floor], dp, 2.0 * fluid.h).unwrap();
         let up = vec![Vector::<2>::new(0.0, 1.0); pts.len()];
-        let mut walls = WallParticles::new(pts, up, mass[0], &fluid, false);
+        let mut walls = WallParticles::new(pts, up, mass, &fluid, false);
         let mut acc = vec![Vector::<2>::zeros(); x.len()];
         let mut drho = vec![0.0; x.len()];
         walls.add_rates(&view, &mut acc, &mut drho);
@@ -786,13 +786,13 @@ mod tests {
         let x: Vec<_> = order.iter().map(|&o| x[o as usize]).collect();
         let p_rho2 = vec![p / (fluid.rho0 * fluid.rho0); x.len()];
         let (rho, vs) = (vec![fluid.rho0; x.len()], vec![v; x.len()]);
-        let mass = vec![fluid.rho0 * dp * dp; x.len()];
+        let mass = fluid.rho0 * dp * dp;
         let view = FluidView {
             x: &x,
             v: &vs,
             rho: &rho,
             p_rho2: &p_rho2,
-            mass: &mass,
+            mass,
             grid: &grid,
         };
         let floor = WallSpec::Polyline {
@@ -801,7 +801,7 @@ mod tests {
         let pts = fill::<2>(&[floor], dp, 2.0 * fluid.h).unwrap();
         let up = vec![Vector::<2>::new(0.0, 1.0); pts.len()];
         let mut out = [false, true].map(|viscosity| {
-            let mut walls = WallParticles::new(pts.clone(), up.clone(), mass[0], &fluid, viscosity);
+            let mut walls = WallParticles::new(pts.clone(), up.clone(), mass, &fluid, viscosity);
             let mut acc = vec![Vector::<2>::zeros(); x.len()];
             walls.add_rates(&view, &mut acc, &mut vec![0.0; x.len()]);
             acc

@@ -567,7 +567,7 @@ where
     }
 
     /// The acceleration body `b` gives each fluid particle, into `self.scratch`.
-    fn body_on_fluid(&mut self, b: usize, x: &[Vector<D>], mass: &[f64]) {
+    fn body_on_fluid(&mut self, b: usize, x: &[Vector<D>], mass: f64) {
         let body = &self.bodies[b];
         let (h, c0, kb, method) = (self.h, self.c0, self.k_over_beta, self.method);
         let reach = body.radius + 2.0 * h;
@@ -593,7 +593,7 @@ where
                         for k in range {
                             let r = xa - world[k];
                             if r.norm_squared() < s2 {
-                                *out += monaghan_kajtar_force(&r, h, kb, mass[a], mk);
+                                *out += monaghan_kajtar_force(&r, h, kb, mass, mk);
                             }
                         }
                     }),
@@ -737,7 +737,7 @@ where
                     for (k, s) in chunk.iter().enumerate() {
                         if *s != Vector::<D>::zeros() {
                             let a = c * SUM_CHUNK + k;
-                            let fa = lift(&(s * -mass[a]));
+                            let fa = lift(&(s * -mass));
                             f += fa;
                             t += lift(&(x[a] - com)).cross(&fa);
                         }
@@ -884,7 +884,7 @@ mod tests {
         let mut lin = Vector3::zeros();
         let mut ang = 0.0;
         for i in 0..p.len() {
-            let m = lift(&(p.v[i] * p.mass[i]));
+            let m = lift(&(p.v[i] * p.mass));
             lin += m;
             ang += lift(&p.x[i]).cross(&m).z;
         }
@@ -1066,7 +1066,7 @@ mod tests {
             v: &v,
             rho: &p.rho,
             p_rho2: &p_rho2,
-            mass: &p.mass,
+            mass: p.mass,
             grid: &grid,
         };
         let mut drho = vec![0.0; p.len()];
@@ -1108,7 +1108,7 @@ mod tests {
             }
             let p = &sim.particles;
             (0..p.len())
-                .map(|i| 0.5 * p.mass[i] * p.v[i].norm_squared())
+                .map(|i| 0.5 * p.mass * p.v[i].norm_squared())
                 .sum::<f64>()
         };
         let e0 = 0.5 * 1000.0 * 0.2 * 0.2;

@@ -90,9 +90,9 @@ impl<const D: usize> BoundaryParticles<D> {
 }
 
 impl<const D: usize> BoundaryParticles<D> {
-    /// Add the accelerations of these boundary particles on fluid particles at `x` of
-    /// masses `mass` to `acc`.
-    pub fn add_accelerations(&self, x: &[Vector<D>], mass: &[f64], acc: &mut [Vector<D>]) {
+    /// Add the accelerations of these boundary particles on fluid particles at `x`, each of
+    /// mass `mass`, to `acc`.
+    pub fn add_accelerations(&self, x: &[Vector<D>], mass: f64, acc: &mut [Vector<D>]) {
         if self.x.is_empty() {
             return;
         }
@@ -116,7 +116,7 @@ impl<const D: usize> BoundaryParticles<D> {
                                 &r_ak,
                                 self.h,
                                 self.k_over_beta,
-                                mass[a],
+                                mass,
                                 self.mass,
                             );
                         }

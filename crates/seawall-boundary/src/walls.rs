@@ -466,7 +466,7 @@ mod tests {
         let push = |y: f64| {
             let mut acc = [Vector::<2>::zeros()];
             w.particles
-                .add_accelerations(&[Vector::<2>::new(0.5, y)], &[1.0], &mut acc);
+                .add_accelerations(&[Vector::<2>::new(0.5, y)], 1.0, &mut acc);
             acc[0]
         };
         let (near, far) = (push(0.3 * dp), push(dp));
@@ -502,7 +502,7 @@ mod tests {
                 v: &[Vector::zeros()],
                 rho: &[1000.0],
                 p_rho2: &[0.0],
-                mass: &[1.0],
+                mass: 1.0,
                 grid: &grid,
             };
             w.add_rates(&view, &mut acc, &mut [0.0]);

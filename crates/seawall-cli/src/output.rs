@@ -18,7 +18,6 @@ pub fn kept_for(fields: &[OutputField]) -> Kept {
     Kept {
         velocity: has(OutputField::Velocity),
         density: has(OutputField::Density) || has(OutputField::Pressure),
-        mass: has(OutputField::Mass),
         id: has(OutputField::Id),
         alpha: false,
     }
@@ -105,6 +104,7 @@ impl FrameWriter {
         let point = |i: usize| lift(&p.x[i]);
         let velocity = |i: usize| lift(&p.v[i]);
         let pressure = |i: usize| tait_pressure(p.rho[i], params.rho0, params.c0, params.gamma);
+        let mass = |_: usize| p.mass;
         let arrays: Vec<PointArray<'_>> = self
             .fields
             .iter()
@@ -113,7 +113,7 @@ impl FrameWriter {
                     OutputField::Velocity => ArrayData::Vectors3Of(n, &velocity),
                     OutputField::Density => ArrayData::Scalars(Cow::Borrowed(&p.rho)),
                     OutputField::Pressure => ArrayData::ScalarsOf(n, &pressure),
-                    OutputField::Mass => ArrayData::Scalars(Cow::Borrowed(&p.mass)),
+                    OutputField::Mass => ArrayData::ScalarsOf(n, &mass),
                     OutputField::Id => {
                         ArrayData::Ints(Cow::Owned(p.id.iter().map(|&i| i as i64).collect()))
                     }

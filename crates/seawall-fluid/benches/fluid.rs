@@ -131,7 +131,7 @@ fn fluid_pass<K: Kernel, const D: usize>(c: &mut Criterion, kernel_name: &str) {
                 &p.v,
                 &p.rho,
                 &[],
-                &p.mass,
+                p.mass,
                 &mut out,
             )
         };

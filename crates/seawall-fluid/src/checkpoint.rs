@@ -3,11 +3,12 @@
 //!
 //! Layout (little endian): magic `SEAWALLCKPT\0`, format version `u32`, dimension `u32`,
 //! settings hash `u64`, particle count `u64`, step `u64`, time, dt, dt floor (`f64`), then
-//! positions, velocities, densities, masses, ids (`u32`), accelerations, density rates,
-//! XSPH corrections, then (since version 2) the variable viscosity `alpha` and the
-//! viscosity switches (Balsara's `f` and `d alpha/dt` per particle), each as a count `u64`
-//! (0 when the run has none) and that many values, then the caller's extra bytes
-//! (length-prefixed), then an FNV-1a checksum `u64` of everything before it. [`write`]
+//! the particle mass (`f64`, one for all since version 3), positions, velocities,
+//! densities, ids (`u32`), accelerations, density rates, XSPH corrections, then (since
+//! version 2) the variable viscosity `alpha` and the viscosity switches (Balsara's `f` and
+//! `d alpha/dt` per particle), each as a count `u64` (0 when the run has none) and that
+//! many values, then the caller's extra bytes (length-prefixed), then an FNV-1a checksum
+//! `u64` of everything before it. [`write`]
 //! streams it to the caller's writer (its file), without a copy of the state in memory;
 //! decoding reads the caller's bytes.
 
@@ -19,7 +20,7 @@ use crate::{FluidParams, Simulation, Vector};
 
 const MAGIC: &[u8; 12] = b"SEAWALLCKPT\0";
 /// Version of the layout above; bump it when the layout changes.
-pub const FORMAT_VERSION: u32 = 2;
+pub const FORMAT_VERSION: u32 = 3;
 
 /// Why a checkpoint was refused.
 #[derive(Clone, Debug, PartialEq)]
@@ -115,7 +116,7 @@ pub fn write<const D: usize>(
     out.write_all(&settings_hash.to_le_bytes())?;
     out.write_all(&(n as u64).to_le_bytes())?;
     out.write_all(&sim.step.to_le_bytes())?;
-    for v in [sim.time, sim.dt, sim.dt_floor] {
+    for v in [sim.time, sim.dt, sim.dt_floor, p.mass] {
         out.write_all(&v.to_le_bytes())?;
     }
     let vectors = |out: &mut Hashing<_>, a: &[Vector<D>]| {
@@ -129,7 +130,6 @@ pub fn write<const D: usize>(
     vectors(&mut out, &p.x)?;
     vectors(&mut out, &p.v)?;
     scalars(&mut out, &p.rho)?;
-    scalars(&mut out, &p.mass)?;
     p.id.iter()
         .try_for_each(|i| out.write_all(&i.to_le_bytes()))?;
     vectors(&mut out, &r.acc)?;
@@ -234,15 +234,14 @@ pub fn decode<const D: usize>(
     }
     let n = usize::try_from(rd.u64()?).map_err(|_| CheckpointError::Corrupt)?;
     // Every particle takes at least this many bytes: refuse absurd counts before allocating.
-    if n.saturating_mul(8 * (4 * D + 3) + 4) > bytes.len() {
+    if n.saturating_mul(8 * (4 * D + 2) + 4) > bytes.len() {
         return Err(CheckpointError::Corrupt);
     }
     let step = rd.u64()?;
-    let (time, dt, dt_floor) = (rd.f64()?, rd.f64()?, rd.f64()?);
+    let (time, dt, dt_floor, mass) = (rd.f64()?, rd.f64()?, rd.f64()?, rd.f64()?);
     let x = rd.vectors::<D>(n)?;
     let v = rd.vectors::<D>(n)?;
     let rho = rd.scalars(n)?;
-    let mass = rd.scalars(n)?;
     let id = (0..n).map(|_| rd.u32()).collect::<Result<Vec<_>, _>>()?;
     let acc = rd.vectors::<D>(n)?;
     let drho = rd.scalars(n)?;

@@ -29,21 +29,19 @@ pub fn first_failing(n: usize, fails: impl Fn(usize) -> bool + Sync) -> Option<u
 
 /// Total mass `sum m` [kg].
 pub fn total_mass<const D: usize>(p: &Particles<D>) -> f64 {
-    p.mass.iter().sum()
+    p.mass * p.len() as f64
 }
 
 /// Total linear momentum `sum m v`.
 pub fn linear_momentum<const D: usize>(p: &Particles<D>) -> Vector<D> {
-    p.v.iter()
-        .zip(&p.mass)
-        .fold(Vector::zeros(), |s, (v, m)| s + v * *m)
+    p.v.iter().fold(Vector::zeros(), |s, v| s + v * p.mass)
 }
 
 /// Total angular momentum about the origin, `sum m r x v`, as its 3 components
 /// (in 2D only the z component is non-zero).
 pub fn angular_momentum<const D: usize>(p: &Particles<D>) -> [f64; 3] {
-    let mut l = [0.0; 3];
-    for ((x, v), m) in p.x.iter().zip(&p.v).zip(&p.mass) {
+    let (mut l, m) = ([0.0; 3], p.mass);
+    for (x, v) in p.x.iter().zip(&p.v) {
         let r = lift(x);
         let u = lift(v);
         l[0] += m * (r[1] * u[2] - r[2] * u[1]);
@@ -55,20 +53,14 @@ pub fn angular_momentum<const D: usize>(p: &Particles<D>) -> [f64; 3] {
 
 /// Total kinetic energy `sum m v^2 / 2`.
 pub fn kinetic_energy<const D: usize>(p: &Particles<D>) -> f64 {
-    p.v.iter()
-        .zip(&p.mass)
-        .map(|(v, m)| 0.5 * m * v.norm_squared())
-        .sum()
+    p.v.iter().map(|v| 0.5 * p.mass * v.norm_squared()).sum()
 }
 
 /// Gravitational potential energy `-sum m g . x` [J], zero at the origin, for the uniform
 /// body force per unit mass `gravity`.
 pub fn potential_energy<const D: usize>(p: &Particles<D>, gravity: &[f64; D]) -> f64 {
     let g = Vector::<D>::from(*gravity);
-    -p.x.iter()
-        .zip(&p.mass)
-        .map(|(x, m)| m * g.dot(x))
-        .sum::<f64>()
+    -p.x.iter().map(|x| p.mass * g.dot(x)).sum::<f64>()
 }
 
 /// Elastic (internal) energy of the Tait EOS, `sum m u(rho)` [J], with `u` the energy per
@@ -77,8 +69,7 @@ pub fn potential_energy<const D: usize>(p: &Particles<D>, gravity: &[f64; D]) ->
 pub fn elastic_energy<const D: usize>(p: &Particles<D>, params: &FluidParams<D>) -> f64 {
     p.rho
         .iter()
-        .zip(&p.mass)
-        .map(|(rho, m)| m * tait_elastic_energy(*rho, params.rho0, params.c0, params.gamma))
+        .map(|rho| p.mass * tait_elastic_energy(*rho, params.rho0, params.c0, params.gamma))
         .sum()
 }
 
@@ -234,7 +225,7 @@ pub fn first_invalid<const D: usize>(
 mod tests {
     use super::*;
 
-    /// Three particles of masses 1, 2 and 3 kg at (1, 0), (0, 2) and (-1, -1) m with
+    /// Three particles of 2 kg at (1, 0), (0, 2) and (-1, -1) m with
     /// velocities (0, 1), (1, 0) and (2, -1) m/s and densities rho0, 1.01 rho0 and
     /// 0.99 rho0.
     fn three() -> Particles<2> {
@@ -248,8 +239,7 @@ mod tests {
             Vector::<2>::new(1.0, 0.0),
             Vector::<2>::new(2.0, -1.0),
         ];
-        let mut p = Particles::new(x, v, 1000.0, 1.0);
-        p.mass = vec![1.0, 2.0, 3.0];
+        let mut p = Particles::new(x, v, 1000.0, 2.0);
         p.rho = vec![1000.0, 1010.0, 990.0];
         p
     }
@@ -258,23 +248,24 @@ mod tests {
     fn mass_momentum_and_kinetic_energy_of_a_hand_made_set() {
         let p = three();
         assert_eq!(total_mass(&p), 6.0);
-        // (1*0 + 2*1 + 3*2, 1*1 + 2*0 + 3*(-1)).
-        assert_eq!(linear_momentum(&p), Vector::<2>::new(8.0, -2.0));
-        // m (x v_y - y v_x): 1 (1*1 - 0) + 2 (0 - 2*1) + 3 ((-1)(-1) - (-1)(2)) = 1 - 4 + 9.
-        assert_eq!(angular_momentum(&p), [0.0, 0.0, 6.0]);
-        // (1*1 + 2*1 + 3*5) / 2.
-        assert_eq!(kinetic_energy(&p), 9.0);
+        // 2 (0 + 1 + 2, 1 + 0 - 1).
+        assert_eq!(linear_momentum(&p), Vector::<2>::new(6.0, 0.0));
+        // m (x v_y - y v_x): 2 ((1*1 - 0) + (0 - 2*1) + ((-1)(-1) - (-1)(2))) = 2 (1 - 2 + 3).
+        assert_eq!(angular_momentum(&p), [0.0, 0.0, 4.0]);
+        // 2 (1 + 1 + 5) / 2.
+        assert_eq!(kinetic_energy(&p), 7.0);
     }
 
     #[test]
     fn the_potential_energy_is_minus_m_g_dot_x() {
         let p = three();
-        // Gravity along -y: m g y summed, 9.81 (1*0 + 2*2 + 3*(-1)).
+        // Gravity along -y: m g y summed, 2 * 9.81 (0 + 2 - 1).
         let e = potential_energy(&p, &[0.0, -9.81]);
-        assert!((e - 9.81).abs() < 1e-12, "{e}");
-        // Along +x: -g (1*1 + 0 + 3*(-1)) = 2 g.
-        let e = potential_energy(&p, &[2.0, 0.0]);
-        assert!((e - 4.0).abs() < 1e-12, "{e}");
+        assert!((e - 19.62).abs() < 1e-12, "{e}");
+        // Along +x: -m g (1 + 0 - 1) = 0; along +y: -2 * 2 (0 + 2 - 1).
+        assert_eq!(potential_energy(&p, &[2.0, 0.0]), 0.0);
+        let e = potential_energy(&p, &[0.0, 2.0]);
+        assert!((e + 4.0).abs() < 1e-12, "{e}");
         assert_eq!(potential_energy(&p, &[0.0, 0.0]), 0.0);
     }
 
@@ -284,10 +275,10 @@ mod tests {
         let params = FluidParams::<2>::test_water();
         let (rho0, c0, gamma) = (params.rho0, params.c0, params.gamma);
         let want = 2.0 * tait_elastic_energy(1010.0, rho0, c0, gamma)
-            + 3.0 * tait_elastic_energy(990.0, rho0, c0, gamma);
+            + 2.0 * tait_elastic_energy(990.0, rho0, c0, gamma);
         assert!((elastic_energy(&p, &params) - want).abs() <= 1e-15 * want);
-        // About c0^2 / 2 (2 * 0.01^2 + 3 * 0.01^2) = 0.025 J at c0 = 10 m/s, to order 1 %.
-        assert!((want - 0.025).abs() < 0.01 * 0.025, "{want}");
+        // About c0^2 / 2 (2 * 0.01^2 + 2 * 0.01^2) = 0.02 J at c0 = 10 m/s, to order 1 %.
+        assert!((want - 0.02).abs() < 0.01 * 0.02, "{want}");
         // At rho0 everywhere: none.
         let mut rest = p.clone();
         rest.rho = vec![rho0; 3];

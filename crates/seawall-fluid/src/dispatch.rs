@@ -25,7 +25,7 @@ pub(crate) struct PassInputs<'a, const D: usize> {
     pub v: &'a Vec<Vector<D>>,
     pub rho: &'a [f64],
     pub alpha: &'a [f64],
-    pub mass: &'a [f64],
+    pub mass: f64,
 }
 
 /// Fill `out` (already sized) with the fluid rates of `inp`, through the pass compiled in

@@ -72,8 +72,8 @@ pub struct FluidView<'a, const D: usize> {
     pub rho: &'a [f64],
     /// `P / rho^2` of each particle from the EOS at `rho` [m^5/(kg s^2)].
     pub p_rho2: &'a [f64],
-    /// Masses [kg].
-    pub mass: &'a [f64],
+    /// The mass of every particle [kg].
+    pub mass: f64,
     /// The neighbour grid over `x`.
     pub grid: &'a CellGrid<D>,
 }
@@ -503,7 +503,7 @@ impl<const D: usize> Simulation<D> {
                 for field in [&mut p.x, &mut p.v, &mut r.acc] {
                     permute_via(field, &order, vectors);
                 }
-                for field in [&mut p.rho, &mut p.mass, &mut p.alpha, &mut r.drho] {
+                for field in [&mut p.rho, &mut p.alpha, &mut r.drho] {
                     permute_via(field, &order, scalars);
                 }
                 permute(&mut p.id, &order);
@@ -532,7 +532,7 @@ impl<const D: usize> Simulation<D> {
     fn summation_density_with<K: Kernel>(&mut self) {
         let (k, support) = (K::new(D, self.params.h), K::SUPPORT * self.params.h);
         let p = &mut self.particles;
-        summation_density_pass(k, support, &self.grid, &p.x, &p.mass, &mut p.rho);
+        summation_density_pass(k, support, &self.grid, &p.x, p.mass, &mut p.rho);
     }
 
     /// Rates at the current positions with velocities `v`, densities `rho` and variable
@@ -556,7 +556,7 @@ impl<const D: usize> Simulation<D> {
             v,
             rho,
             p_rho2,
-            mass: &p.mass,
+            mass: p.mass,
             grid: &self.grid,
         };
         ext.add_rates(&fluid, acc, drho);
@@ -576,7 +576,7 @@ impl<const D: usize> Simulation<D> {
             v,
             rho,
             alpha,
-            mass: &p.mass,
+            mass: p.mass,
         };
         fluid_pass(inp, &mut self.rates);
     }
@@ -717,7 +717,7 @@ mod tests {
 
     fn conservation<const D: usize>(integrator: IntegratorKind, check_angular: bool) {
         let mut sim = Simulation::new(params::<D>(integrator), spinning_ball::<D>(0.1, 0.01));
-        let mass: f64 = sim.particles.mass.iter().sum();
+        let mass = sim.particles.mass * sim.particles.len() as f64;
         let (p0, l0) = (
             linear_momentum(&sim.particles),
             angular_momentum(&sim.particles),

@@ -15,7 +15,8 @@ use crate::{FluidParams, IntegratorKind, Kept};
 /// 1000`: 7.7 MB).
 pub const BASELINE_BYTES: usize = 8 << 20;
 
-/// Bytes held per fluid particle in `dim` dimensions: the particle fields (`16 D + 20`) and the
+/// Bytes held per fluid particle in `dim` dimensions: the particle fields (`16 D + 12`: the
+/// mass is one number for all) and the
 /// single-precision copy of them kept as the last good state (the positions and the fields of
 /// `kept`, [`Kept::bytes_per_particle`]), the rates (`8 D + 24`, and `8 D` more for the XSPH
 /// corrections with XSPH on), the predicted velocity and density (`8 D + 8`), the sort's order and
@@ -35,7 +36,7 @@ pub fn bytes_per_particle<const D: usize>(
     kept: Kept,
 ) -> usize {
     let (dim, integrator) = (D, params.integrator);
-    let particles = 16 * dim + 20;
+    let particles = 16 * dim + 12;
     let rates = 8 * dim + 24 + if params.xsph_eps > 0.0 { 8 * dim } else { 0 };
     let predicted = 8 * dim + 8;
     let (sort, saved) = if integrator == IntegratorKind::PredictorCorrector {

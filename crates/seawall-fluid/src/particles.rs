@@ -11,8 +11,9 @@ pub struct Particles<const D: usize> {
     pub v: Vec<Vector<D>>,
     /// Densities [kg/m^3].
     pub rho: Vec<f64>,
-    /// Masses [kg].
-    pub mass: Vec<f64>,
+    /// The mass of every particle [kg]: one for all, as every fill is on one lattice of one
+    /// density (a per-particle array would hold the same number millions of times).
+    pub mass: f64,
     /// Stable particle ids (the index in the initial fill); storage order changes as the
     /// particles are re-sorted by cell.
     pub id: Vec<u32>,
@@ -30,7 +31,7 @@ impl<const D: usize> Particles<D> {
             x,
             v,
             rho: vec![rho0; n],
-            mass: vec![mass; n],
+            mass,
             id: (0..n as u32).collect(),
             alpha: Vec::new(),
         }
@@ -51,7 +52,6 @@ impl<const D: usize> Particles<D> {
         retain(&mut self.x, keep);
         retain(&mut self.v, keep);
         retain(&mut self.rho, keep);
-        retain(&mut self.mass, keep);
         retain(&mut self.id, keep);
         retain(&mut self.alpha, keep);
     }
@@ -61,7 +61,6 @@ impl<const D: usize> Particles<D> {
         permute(&mut self.x, order);
         permute(&mut self.v, order);
         permute(&mut self.rho, order);
-        permute(&mut self.mass, order);
         permute(&mut self.id, order);
         permute(&mut self.alpha, order);
     }
@@ -76,7 +75,7 @@ pub struct Snapshot<const D: usize> {
     x: Vec<[f32; D]>,
     v: Vec<[f32; D]>,
     rho: Vec<f32>,
-    mass: Vec<f32>,
+    mass: f64,
     id: Vec<u32>,
     alpha: Vec<f32>,
 }
@@ -100,7 +99,7 @@ impl<const D: usize> Snapshot<D> {
         copy(true, &mut self.x, &p.x, vector);
         copy(kept.velocity, &mut self.v, &p.v, vector);
         copy(kept.density, &mut self.rho, &p.rho, scalar);
-        copy(kept.mass, &mut self.mass, &p.mass, scalar);
+        self.mass = p.mass;
         copy(kept.id, &mut self.id, &p.id, |&i| i);
         copy(kept.alpha, &mut self.alpha, &p.alpha, scalar);
     }
@@ -114,7 +113,7 @@ impl<const D: usize> Snapshot<D> {
             x: self.x.iter().map(vector).collect(),
             v: self.v.iter().map(vector).collect(),
             rho: self.rho.iter().map(scalar).collect(),
-            mass: self.mass.iter().map(scalar).collect(),
+            mass: self.mass,
             id: self.id.clone(),
             alpha: self.alpha.iter().map(scalar).collect(),
         }
@@ -166,8 +165,6 @@ pub struct Kept {
     pub velocity: bool,
     /// [`Particles::rho`].
     pub density: bool,
-    /// [`Particles::mass`].
-    pub mass: bool,
     /// [`Particles::id`].
     pub id: bool,
     /// [`Particles::alpha`].
@@ -179,7 +176,6 @@ impl Kept {
     pub const ALL: Self = Self {
         velocity: true,
         density: true,
-        mass: true,
         id: true,
         alpha: true,
     };
@@ -191,7 +187,6 @@ impl Kept {
         4 * dim
             + f(self.velocity, 4 * dim)
             + f(self.density, 4)
-            + f(self.mass, 4)
             + f(self.id, 4)
             + f(self.alpha && with_alpha, 4)
     }
@@ -237,7 +232,6 @@ mod tests {
         let kept = Kept {
             velocity: false,
             density: true,
-            mass: false,
             id: true,
             alpha: false,
         };
@@ -254,9 +248,10 @@ mod tests {
             (copy.x, copy.rho, copy.id),
             (want_x, want_rho, all.id.clone())
         );
-        assert!(copy.v.is_empty() && copy.mass.is_empty() && copy.alpha.is_empty());
+        assert!(copy.v.is_empty() && copy.alpha.is_empty());
+        assert_eq!(copy.mass, all.mass);
         let bytes = 4 * (snap.x.len() * 3 + snap.rho.len() + snap.id.len());
         assert_eq!(kept.bytes_per_particle(3, true) * 5, bytes);
-        assert_eq!(Kept::ALL.bytes_per_particle(3, true), 4 * (3 + 3 + 4));
+        assert_eq!(Kept::ALL.bytes_per_particle(3, true), 4 * (3 + 3 + 3));
     }
 }

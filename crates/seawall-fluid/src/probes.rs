@@ -36,7 +36,7 @@ fn shepard_sums<K: Kernel, const D: usize>(
     kernel: K,
     grid: &CellGrid<D>,
     x: &[Vector<D>],
-    mass: &[f64],
+    mass: f64,
     rho: &[f64],
     point: &Vector<D>,
     f: impl Fn(usize) -> f64,
@@ -47,7 +47,7 @@ fn shepard_sums<K: Kernel, const D: usize>(
             // W is zero beyond the support, so no distance test is needed.
             let w = kernel.w((point - x[b]).norm());
             if w > 0.0 {
-                let vw = mass[b] / rho[b] * w;
+                let vw = mass / rho[b] * w;
                 s += vw;
                 sf += vw * f(b);
             }
@@ -63,7 +63,7 @@ pub fn fluid_fraction<K: Kernel, const D: usize>(
     kernel: K,
     grid: &CellGrid<D>,
     x: &[Vector<D>],
-    mass: &[f64],
+    mass: f64,
     rho: &[f64],
     point: &Vector<D>,
 ) -> f64 {
@@ -94,7 +94,7 @@ pub fn pressure_at<K: Kernel, const D: usize>(
     kernel: K,
     grid: &CellGrid<D>,
     x: &[Vector<D>],
-    mass: &[f64],
+    mass: f64,
     rho: &[f64],
     p: impl Fn(usize) -> f64,
     point: &Vector<D>,
@@ -178,7 +178,7 @@ pub fn surface_elevation<K: Kernel, const D: usize>(
     kernel: K,
     grid: &CellGrid<D>,
     x: &[Vector<D>],
-    mass: &[f64],
+    mass: f64,
     rho: &[f64],
     column: &Vector<D>,
     z_range: (f64, f64),
@@ -240,7 +240,7 @@ macro_rules! with_kernel {
 pub struct Snapshot<'a, const D: usize> {
     grid: &'a CellGrid<D>,
     x: &'a [Vector<D>],
-    mass: &'a [f64],
+    mass: f64,
     rho: &'a [f64],
     params: &'a FluidParams<D>,
 }
@@ -257,7 +257,7 @@ impl<'a, const D: usize> Snapshot<'a, D> {
         Self {
             grid: sim.grid(),
             x: &p.x,
-            mass: &p.mass,
+            mass: p.mass,
             rho: &p.rho,
             params: &sim.params,
         }
@@ -397,7 +397,7 @@ mod tests {
             Snapshot {
                 grid: &self.grid,
                 x: &p.x,
-                mass: &p.mass,
+                mass: p.mass,
                 rho: &p.rho,
                 params: &self.params,
             }

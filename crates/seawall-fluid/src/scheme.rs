@@ -95,7 +95,7 @@ pub fn summation_density_pass<K: Kernel, const D: usize>(
     support: f64,
     grid: &CellGrid<D>,
     x: &[Vector<D>],
-    mass: &[f64],
+    mass: f64,
     rho: &mut [f64],
 ) {
     let s2 = support * support;
@@ -109,7 +109,7 @@ pub fn summation_density_pass<K: Kernel, const D: usize>(
                 for b in range {
                     let r2 = (xa - x[b]).norm_squared();
                     if r2 < s2 {
-                        sum += summation_density(mass[b], kernel.w(r2.sqrt()));
+                        sum += summation_density(mass, kernel.w(r2.sqrt()));
                     }
                 }
             });
@@ -137,8 +137,9 @@ fn pair_chunk(n: usize) -> usize {
 }
 
 /// [`LANES`] candidate neighbours as struct-of-arrays, so that the pair loop works on
-/// whole vectors. Padding lanes lie at [`PAD_X`] with zero mass, velocity, pressure and
-/// sound speed, and unit density, so every quantity computed from them stays finite.
+/// whole vectors. Padding lanes lie at [`PAD_X`] with zero velocity, pressure and sound
+/// speed, and unit density, so every quantity computed from them stays finite (and, out of
+/// the support, is discarded). Every particle has the same mass ([`PairConsts::mass`]).
 #[derive(Clone, Copy)]
 struct Block<const D: usize> {
     x: [[f64; LANES]; D],
@@ -146,7 +147,6 @@ struct Block<const D: usize> {
     rho: [f64; LANES],
     p_rho2: [f64; LANES],
     c: [f64; LANES],
-    mass: [f64; LANES],
 }
 
 /// What the per-particle viscosity needs of [`LANES`] candidates beside their [`Block`]
@@ -169,7 +169,7 @@ impl BlockAlpha {
     #[inline(always)]
     fn set_lane<const D: usize>(&mut self, l: usize, inp: &Inputs<D>, b: usize) {
         self.alpha[l] = inp.alpha[b];
-        self.vol[l] = inp.mass[b] / inp.rho[b];
+        self.vol[l] = inp.mass / inp.rho[b];
     }
 }
 
@@ -180,7 +180,6 @@ impl<const D: usize> Block<D> {
         rho: [1.0; LANES],
         p_rho2: [0.0; LANES],
         c: [0.0; LANES],
-        mass: [0.0; LANES],
     };
 
     /// Lane `l` becomes particle `b` of `inp`.
@@ -194,7 +193,6 @@ impl<const D: usize> Block<D> {
         self.rho[l] = inp.rho[b];
         self.p_rho2[l] = inp.p_rho2[b];
         self.c[l] = inp.c[b];
-        self.mass[l] = inp.mass[b];
     }
 }
 
@@ -205,7 +203,8 @@ struct Inputs<'a, const D: usize> {
     rho: &'a [f64],
     p_rho2: &'a [f64],
     c: &'a [f64],
-    mass: &'a [f64],
+    /// The mass of every particle.
+    mass: f64,
     /// Each particle's viscosity coefficient; empty without a per-particle `alpha`.
     alpha: &'a [f64],
 }
@@ -338,6 +337,8 @@ struct VelocityGradientSums {
 struct PairConsts {
     s2: f64,
     h: f64,
+    /// The mass of every particle.
+    mass: f64,
     alpha: f64,
     beta: f64,
     /// `delta h c0` of the density diffusion.
@@ -423,7 +424,7 @@ fn interact_block<
             let r_b = artificial_stress_coefficient(k.stress_eps, blk.p_rho2[l]);
             f += monaghan_artificial_stress(r_a, r_b, w * k.inv_w_dp, k.stress_n);
         }
-        let m_b = blk.mass[l];
+        let m_b = k.mass;
         // -m_b f grad_a W_ab with grad_a W_ab = r_ab dw_r: one scalar, then D products.
         let s = dw_r * (m_b * f);
         for d in 0..D {
@@ -494,7 +495,7 @@ pub fn fluid_rates<
     v: &[Vector<D>],
     rho: &[f64],
     alpha: &[f64],
-    mass: &[f64],
+    mass: f64,
     out: &mut Rates<D>,
 ) {
     assert_eq!(grid.len(), x.len(), "the grid is built over the points");
@@ -512,6 +513,7 @@ pub fn fluid_rates<
     let k = PairConsts {
         s2: support * support,
         h,
+        mass,
         alpha: params.alpha,
         beta,
         delta_h_c0: diffusion.map_or(0.0, |d| d.delta * h * c0),
@@ -823,11 +825,11 @@ mod tests {
             .collect();
         let rho: Vec<f64> = (0..n).map(|_| 1000.0 + 10.0 * jitter(&mut seed)).collect();
         let alpha: Vec<f64> = (0..n).map(|_| 0.5 + 0.4 * jitter(&mut seed)).collect();
-        let mass = vec![1000.0 * par.dp.powi(D as i32); n];
+        let mass = 1000.0 * par.dp.powi(D as i32);
         let mut out = Rates::default();
         out.resize(n, false);
         fluid_rates::<_, D, false, false, true, false>(
-            kernel, &par, &grid, &x, &v, &rho, &alpha, &mass, &mut out,
+            kernel, &par, &grid, &x, &v, &rho, &alpha, mass, &mut out,
         );
         let p_rho2 = |a: usize| {
             let (p, _) = tait_pressure_and_sound_speed(rho[a], par.rho0, par.c0, par.gamma);
@@ -852,13 +854,13 @@ mod tests {
                 let alpha_ab = 0.5 * (alpha[a] + alpha[b]);
                 let pi_ab = artificial_viscosity(vr * inv_r, v_sig, inv_rho_bar, alpha_ab);
                 let f = momentum_factor(p_rho2(a), p_rho2(b), pi_ab);
-                let term = r_ab * (kernel.dw_r(r) * mass[b] * f);
+                let term = r_ab * (kernel.dw_r(r) * mass * f);
                 acc -= term;
                 acc_size += term.norm();
-                let c = continuity(mass[b], vr, kernel.dw_r(r));
+                let c = continuity(mass, vr, kernel.dw_r(r));
                 drho += c;
                 drho_size += c.abs();
-                let dv = velocity_divergence(mass[b] / rho[b], vr, kernel.dw_r(r));
+                let dv = velocity_divergence(mass / rho[b], vr, kernel.dw_r(r));
                 div += dv;
                 div_size += dv.abs();
             }

@@ -88,12 +88,8 @@ impl Rest {
             .pressure_at(&Vector::<2>::new(self.x_mid, z), 0.5)
             .unwrap_or(0.0);
         self.pressure += (pg - hydro) / hydro;
-        let mass: f64 = p.mass.iter().sum();
-        let mv2: f64 =
-            p.v.iter()
-                .zip(&p.mass)
-                .map(|(v, m)| m * v.norm_squared())
-                .sum();
+        let mass = p.mass * p.len() as f64;
+        let mv2: f64 = p.v.iter().map(|v| p.mass * v.norm_squared()).sum();
         self.v_rms += (mv2 / mass).sqrt() / (g * self.depth).sqrt();
         self.noise += pressure_noise(sim, &snap) / rho_g_h;
         self.samples += 1;

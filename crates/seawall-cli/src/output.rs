@@ -7,21 +7,9 @@ use std::path::{Path, PathBuf};
 use seawall_case::OutputField;
 use seawall_fluid::diagnostics::lift;
 use seawall_fluid::eos::tait_pressure;
-use seawall_fluid::{FluidParams, Kept, Particles, Vector};
+use seawall_fluid::{FluidParams, Particles, Vector};
 use seawall_vtk::{ArrayData, PointArray, PvdCollection, write_vtu};
 use std::borrow::Cow;
-
-/// The particle fields a frame of `fields` reads beside the positions: what a run keeps of
-/// its state before each step, for the frame it writes when a step fails.
-pub fn kept_for(fields: &[OutputField]) -> Kept {
-    let has = |f: OutputField| fields.contains(&f);
-    Kept {
-        velocity: has(OutputField::Velocity),
-        density: has(OutputField::Density) || has(OutputField::Pressure),
-        id: has(OutputField::Id),
-        alpha: false,
-    }
-}
 
 /// Writes the frames of one run under `DIR/frames/`.
 pub struct FrameWriter {

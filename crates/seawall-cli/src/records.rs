@@ -46,7 +46,6 @@ pub fn particles_estimate<const D: usize>(scene: &Scene<D>, particles: (usize, u
         particles,
         scene.boundary.method == BoundaryMethod::Adami,
         scene.relaxation.is_some(),
-        crate::output::kept_for(&scene.output_fields),
     )
 }
 

@@ -14,7 +14,7 @@ use serde_json::json;
 use crate::body_output::{BodyWriter, restore};
 use crate::diagnostics::DiagnosticsWriter;
 use crate::gauges::GaugeWriter;
-use crate::output::{FrameWriter, kept_for, write_json, write_walls};
+use crate::output::{FrameWriter, write_json, write_walls};
 use crate::restart::{Progress, checkpoint_due, checkpoint_path, settings_hash, write_checkpoint};
 
 /// Set by the Ctrl-C / SIGTERM handler of the `seawall` binary: the step loop then writes
@@ -275,11 +275,11 @@ where
     for (v, &id) in settled.v.iter_mut().zip(&settled.id) {
         *v = Vector::<D>::from(velocities[id as usize]);
     }
-    let (domain, kept, params) = (sim.domain, sim.kept, sim.params.clone());
+    let (domain, params) = (sim.domain, sim.params.clone());
     // The relaxation's rates are dropped before the run's are made.
     *sim = Simulation::new(params.clone(), Particles::default());
     *sim = Simulation::new(params, settled);
-    (sim.domain, sim.kept) = (domain, kept);
+    sim.domain = domain;
     Ok(steps)
 }
 
@@ -443,8 +443,8 @@ where
     };
     if failure.is_some() {
         // The last state that passed every check, as the final frame.
-        if good_time > prog.last_frame_time {
-            frames.write(&sim.last_good().to_particles(), &sim.params, good_time)?;
+        if good_time > prog.last_frame_time && sim.rewind() {
+            frames.write(&sim.particles, &sim.params, good_time)?;
         }
     } else {
         diagnostics.sample_last(&sim, &boundary);
@@ -510,7 +510,6 @@ where
     let diagnostics = DiagnosticsWriter::new(&opts.out, scene, &boundary, prog.diagnostics.clone())
         .map_err(|e| RunError::Setup(format!("{}: {e}", path.display())))?;
     sim.domain = Some(domain_of(scene, &boundary.walls));
-    sim.kept = kept_for(&scene.output_fields);
     // The particles live in `sim` now.
     (scene.positions, scene.velocities) = (Vec::new(), Vec::new());
     Ok((sim, boundary, frames, bodies, gauges, diagnostics, prog))
@@ -529,7 +528,6 @@ where
 {
     let mut sim = Simulation::new(scene.params.clone(), particles_of(scene));
     sim.domain = Some(domain_of(scene, &boundary.walls));
-    sim.kept = kept_for(&scene.output_fields);
     let mut frames = FrameWriter::new(&opts.out, &scene.output_fields)?;
     let mut bodies = BodyWriter::new(&opts.out, &body_names(&boundary), Vec::new(), Vec::new())?;
     let mut gauges = GaugeWriter::new(&opts.out, scene, None).map_err(RunError::Setup)?;
@@ -566,7 +564,8 @@ where
                 }
                 Err(RunError::Relaxation(e)) => {
                     // Keep the last good state of the relaxation as frame 0 for inspection.
-                    frames.write(&sim.last_good().to_particles(), &sim.params, 0.0)?;
+                    sim.rewind();
+                    frames.write(&sim.particles, &sim.params, 0.0)?;
                     let s = json!({"case": scene.name, "dimension": D, "status": "diverged",
                         "error": format!("relaxation before t = 0: {e}")});
                     write_json(&opts.out.join("summary.json"), &s)?;

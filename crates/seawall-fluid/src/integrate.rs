@@ -22,7 +22,7 @@ use crate::diagnostics::{Criterion, Validity, first_invalid, lift};
 use crate::dispatch::{PassInputs, fluid_pass};
 use crate::grid::CellGrid;
 use crate::kernel::{CubicSpline, Gaussian, Kernel, KernelKind, WendlandC2};
-use crate::particles::{Kept, Snapshot, permute, permute_via, retain};
+use crate::particles::{permute, permute_via, retain};
 use crate::scheme::{Rates, Switch, summation_density_pass};
 use crate::timestep::{largest_squared, stable_dt_of_maxima};
 use crate::{DensityMode, FluidParams, IntegratorKind, Particles, Vector};
@@ -148,9 +148,11 @@ pub struct Simulation<const D: usize> {
     /// the neighbour grid, which spans the particles' bounding box.
     pub domain: Option<([f64; D], [f64; D])>,
     grid: CellGrid<D>,
-    last_good: Snapshot<D>,
-    /// The fields of the last good state kept beside its positions (all by default).
-    pub kept: Kept,
+    /// The size of the last step and the time before it, while [`Self::rewind`] can undo it.
+    last_step: Option<(f64, f64)>,
+    /// The leapfrog's XSPH corrections of the last drift, for [`Self::rewind`] (empty with
+    /// XSPH off).
+    xsph_drift: Vec<Vector<D>>,
     v_pred: Vec<Vector<D>>,
     rho_pred: Vec<f64>,
     /// The predicted (leapfrog) or saved (predictor-corrector) variable `alpha`.
@@ -170,15 +172,16 @@ impl<const D: usize> Simulation<D> {
             Some(_) => {}
             None => particles.alpha.clear(),
         }
+        // The other rates are sized by the first evaluation (after the caller has let go of
+        // what the particles were made from).
         let mut rates = Rates::default();
         if params.per_particle_alpha() {
             rates.switch = vec![Switch::START; n];
         }
-        rates.resize(n, params.xsph_eps > 0.0);
         Self {
             params,
-            last_good: Snapshot::default(),
-            kept: Kept::ALL,
+            last_step: None,
+            xsph_drift: Vec::new(),
             particles,
             rates,
             time: 0.0,
@@ -231,11 +234,53 @@ impl<const D: usize> Simulation<D> {
         &self.grid
     }
 
-    /// The state before the last step (the last one that passed every check), in single
-    /// precision: the positions and the fields of [`Self::kept`], the others empty; all
-    /// empty before the first step.
-    pub fn last_good(&self) -> &Snapshot<D> {
-        &self.last_good
+    /// Put the particles, the time and the step count back as they were before the last
+    /// step, the last state that passed every check, for the frame a run writes when a
+    /// step fails. The state comes back from what the step keeps anyway, with no copy of it
+    /// per step: the leapfrog's positions by the drift taken back, its velocity, density
+    /// and variable `alpha` at n as `2 u_half - u_pred` (the half-step value less the
+    /// predicted one), the predictor-corrector's from its saved state at n, a summation
+    /// density summed again. Exact but for rounding (about 1e-16 relative). `false`, and
+    /// nothing done, before the first step, after [`Self::remove`] or a second rewind.
+    pub fn rewind(&mut self) -> bool {
+        let Some((dt, time)) = self.last_step.take() else {
+            return false;
+        };
+        let continuity = self.params.density == DensityMode::Continuity;
+        match self.params.integrator {
+            IntegratorKind::Leapfrog => {
+                let half = 0.5 * dt;
+                let r = &self.rates;
+                let Particles { x, v, rho, .. } = &mut self.particles;
+                for i in 0..x.len() {
+                    let v_half = velocity_before_kick(v[i], &r.acc[i], half);
+                    x[i] -= drift_velocity(v_half, &self.xsph_drift, i) * dt;
+                    v[i] = v_half * 2.0 - self.v_pred[i];
+                    if continuity {
+                        let rho_half = density_before_kick(rho[i], r.drho[i], half);
+                        rho[i] = 2.0 * rho_half - self.rho_pred[i];
+                    }
+                }
+                let alpha = &mut self.particles.alpha;
+                for ((a, s), pred) in alpha.iter_mut().zip(&r.switch).zip(&self.alpha_pred) {
+                    *a = 2.0 * (*a - s.dalpha * half) - pred;
+                }
+                if !continuity {
+                    self.sort();
+                    self.summation_density();
+                }
+            }
+            IntegratorKind::PredictorCorrector => {
+                let p = &mut self.particles;
+                p.x.clone_from(&self.x0);
+                p.v.clone_from(&self.v_pred);
+                p.rho.clone_from(&self.rho_pred);
+                p.alpha.clone_from(&self.alpha_pred);
+            }
+        }
+        self.time = time;
+        self.step -= 1;
+        true
     }
 
     /// Take the particles at `indices` (ascending) out of the run, with their rates: fluid
@@ -245,6 +290,7 @@ impl<const D: usize> Simulation<D> {
         if indices.is_empty() {
             return;
         }
+        self.last_step = None;
         let mut keep = vec![true; self.particles.len()];
         for &i in indices {
             keep[i] = false;
@@ -271,9 +317,7 @@ impl<const D: usize> Simulation<D> {
         if self.params.density == DensityMode::Summation {
             self.summation_density();
         }
-        let p = &self.particles;
-        let (v, rho, alpha) = (p.v.clone(), p.rho.clone(), p.alpha.clone());
-        self.evaluate(ext, &v, &rho, &alpha);
+        self.evaluate(ext, State::Own);
         self.dt = self.next_dt(ext, largest_squared(&self.rates.acc));
         if self.dt_floor == 0.0 {
             self.dt_floor = 1e-6 * self.dt;
@@ -297,7 +341,6 @@ impl<const D: usize> Simulation<D> {
     }
 
     fn step_inner(&mut self, ext: &mut dyn ExternalForces<D>) -> Result<(), StepError> {
-        self.last_good.copy_from(&self.particles, self.kept);
         let scan = match self.params.integrator {
             IntegratorKind::Leapfrog => self.leapfrog(ext),
             IntegratorKind::PredictorCorrector => {
@@ -305,6 +348,7 @@ impl<const D: usize> Simulation<D> {
                 self.scan()
             }
         };
+        self.last_step = Some((self.dt, self.time));
         self.time += self.dt;
         self.step += 1;
         self.check(ext, scan.failing)?;
@@ -333,7 +377,9 @@ impl<const D: usize> Simulation<D> {
     }
 
     /// Kick, drift, evaluate, kick; the last loop also finds the first particle that fails
-    /// a check and the largest `|a|^2` (one pass over the particles instead of three).
+    /// a check and the largest `|a|^2` (one pass over the particles instead of three). The
+    /// last kick leaves a velocity or density whose rate is not finite at its half-step
+    /// value (the particle fails the check, and [`Self::rewind`] needs that value).
     fn leapfrog(&mut self, ext: &mut dyn ExternalForces<D>) -> StepScan {
         let dt = self.dt;
         let continuity = self.params.density == DensityMode::Continuity;
@@ -357,6 +403,9 @@ impl<const D: usize> Simulation<D> {
         kick_alpha(&mut self.particles.alpha, &self.rates.switch, 0.5 * dt);
         ext.kick(0.5 * dt);
         ext.drift(dt);
+        // The corrections the particles drifted with, kept for `rewind` (the pass overwrites
+        // the rates' own).
+        std::mem::swap(&mut self.rates.xsph, &mut self.xsph_drift);
         self.sort();
         let n = self.particles.len();
         self.alpha_pred.clone_from(&self.particles.alpha);
@@ -383,13 +432,7 @@ impl<const D: usize> Simulation<D> {
                     };
                 }
             });
-        let (vp, rp, ap) = (
-            std::mem::take(&mut self.v_pred),
-            std::mem::take(&mut self.rho_pred),
-            std::mem::take(&mut self.alpha_pred),
-        );
-        self.evaluate(ext, &vp, &rp, &ap);
-        (self.v_pred, self.rho_pred, self.alpha_pred) = (vp, rp, ap);
+        self.evaluate(ext, State::Predicted);
         let validity = Validity::of(&self.params, self.domain.as_ref());
         let Particles { x, v, rho, .. } = &mut self.particles;
         let (x, r) = (&*x, &self.rates);
@@ -402,13 +445,21 @@ impl<const D: usize> Simulation<D> {
                 let mut scan = StepScan::NONE;
                 for i in 0..v.len() {
                     let j = first + i;
-                    v[i] += r.acc[j] * (0.5 * dt);
-                    if continuity {
-                        rho[i] += 0.5 * dt * r.drho[j];
-                    }
+                    let v_new = v[i] + r.acc[j] * (0.5 * dt);
+                    let rho_new = if continuity {
+                        rho[i] + 0.5 * dt * r.drho[j]
+                    } else {
+                        rho[i]
+                    };
                     scan.a2 = scan.a2.max(r.acc[j].norm_squared());
-                    if scan.failing.is_none() && validity.failure(&x[j], &v[i], rho[i]).is_some() {
-                        scan.failing = Some(j);
+                    if scan.failing.is_none() {
+                        scan.failing = validity.failure(&x[j], &v_new, rho_new).map(|c| (j, c));
+                    }
+                    if all_finite(&r.acc[j]) {
+                        v[i] = v_new;
+                    }
+                    if r.drho[j].is_finite() {
+                        rho[i] = rho_new;
                     }
                 }
                 scan
@@ -424,7 +475,7 @@ impl<const D: usize> Simulation<D> {
     fn scan(&self) -> StepScan {
         let validity = Validity::of(&self.params, self.domain.as_ref());
         StepScan {
-            failing: first_invalid(&self.particles, &validity).map(|(i, _)| i),
+            failing: first_invalid(&self.particles, &validity),
             a2: largest_squared(&self.rates.acc),
         }
     }
@@ -450,18 +501,14 @@ impl<const D: usize> Simulation<D> {
         if !continuity {
             self.summation_density();
         }
-        let p = &self.particles;
-        let (v, rho, alpha) = (p.v.clone(), p.rho.clone(), p.alpha.clone());
-        self.evaluate(ext, &v, &rho, &alpha);
+        self.evaluate(ext, State::Own);
         self.advance(dt, continuity);
         ext.advance_from_saved(dt);
         self.sort();
         if !continuity {
             self.summation_density();
         }
-        let p = &self.particles;
-        let (v, rho, alpha) = (p.v.clone(), p.rho.clone(), p.alpha.clone());
-        self.evaluate(ext, &v, &rho, &alpha);
+        self.evaluate(ext, State::Own);
     }
 
     /// `state = state_n + tau * rates` for the state at n kept in `x0`, `v_pred`, `rho_pred`
@@ -487,8 +534,9 @@ impl<const D: usize> Simulation<D> {
     }
 
     /// Re-sort the particles by cell, with the per-particle arrays the step reads after the sort:
-    /// the viscosity switches, the last rates for the leapfrog's predicted state, and the state at
-    /// n of the predictor-corrector. The rest of the last evaluation's rates (XSPH, `P/rho^2`, `c`,
+    /// the viscosity switches, the last rates for the leapfrog's predicted state, the XSPH
+    /// corrections of its drift (for [`Self::rewind`]), and the state at n of the
+    /// predictor-corrector. The rest of the last evaluation's rates (XSPH, `P/rho^2`, `c`,
     /// the signal speeds) and the leapfrog's predicted state are computed anew after every sort;
     /// the leapfrog's predicted velocity and density arrays are the gather's buffers meanwhile.
     fn sort(&mut self) {
@@ -500,7 +548,7 @@ impl<const D: usize> Simulation<D> {
             IntegratorKind::Leapfrog => {
                 let (vectors, scalars) = (&mut self.v_pred, &mut self.rho_pred);
                 let (p, r) = (&mut self.particles, &mut self.rates);
-                for field in [&mut p.x, &mut p.v, &mut r.acc] {
+                for field in [&mut p.x, &mut p.v, &mut r.acc, &mut self.xsph_drift] {
                     permute_via(field, &order, vectors);
                 }
                 for field in [&mut p.rho, &mut p.alpha, &mut r.drho] {
@@ -535,75 +583,79 @@ impl<const D: usize> Simulation<D> {
         summation_density_pass(k, support, &self.grid, &p.x, p.mass, &mut p.rho);
     }
 
-    /// Rates at the current positions with velocities `v`, densities `rho` and variable
-    /// viscosity `alpha` (empty without).
-    fn evaluate(
-        &mut self,
-        ext: &mut dyn ExternalForces<D>,
-        v: &Vec<Vector<D>>,
-        rho: &[f64],
-        alpha: &[f64],
-    ) {
+    /// Rates at the current positions with the velocities, densities and variable
+    /// viscosity `alpha` (empty without) of `state`.
+    fn evaluate(&mut self, ext: &mut dyn ExternalForces<D>, state: State) {
         let t0 = Instant::now();
-        self.fluid_pass(v, rho, alpha);
+        self.fluid_pass(state);
         let t1 = Instant::now();
-        let p = &self.particles;
-        let Rates {
-            acc, drho, p_rho2, ..
-        } = &mut self.rates;
+        let mut rates = std::mem::take(&mut self.rates);
+        let (p, (v, rho, _)) = (&self.particles, self.state(state));
         let fluid = FluidView {
             x: &p.x,
             v,
             rho,
-            p_rho2,
+            p_rho2: &rates.p_rho2,
             mass: p.mass,
             grid: &self.grid,
         };
-        ext.add_rates(&fluid, acc, drho);
+        ext.add_rates(&fluid, &mut rates.acc, &mut rates.drho);
+        self.rates = rates;
         self.phases.fluid_interactions += (t1 - t0).as_secs_f64();
         self.phases.boundary_forces += t1.elapsed().as_secs_f64();
     }
 
-    /// The fluid part of the rates (no external forces).
-    fn fluid_pass(&mut self, v: &Vec<Vector<D>>, rho: &[f64], alpha: &[f64]) {
-        let with_xsph = self.params.xsph_eps > 0.0;
-        self.rates.resize(self.particles.len(), with_xsph);
+    /// The velocities, densities and variable `alpha` of `state` (borrowed, while the
+    /// rates are taken out of `self`: no copy of them per evaluation).
+    fn state(&self, state: State) -> (&Vec<Vector<D>>, &[f64], &[f64]) {
         let p = &self.particles;
+        match state {
+            State::Own => (&p.v, &p.rho, &p.alpha),
+            State::Predicted => (&self.v_pred, &self.rho_pred, &self.alpha_pred),
+        }
+    }
+
+    /// The fluid part of the rates (no external forces) at `state`.
+    fn fluid_pass(&mut self, state: State) {
+        let with_xsph = self.params.xsph_eps > 0.0;
+        let mut rates = std::mem::take(&mut self.rates);
+        rates.resize(self.particles.len(), with_xsph);
+        let (v, rho, alpha) = self.state(state);
         let inp = PassInputs {
             params: &self.params,
             grid: &self.grid,
-            x: &p.x,
+            x: &self.particles.x,
             v,
             rho,
             alpha,
-            mass: p.mass,
+            mass: self.particles.mass,
         };
-        fluid_pass(inp, &mut self.rates);
+        fluid_pass(inp, &mut rates);
+        self.rates = rates;
     }
 
     /// Wall time of one fluid pass over the current state [s], averaged over `passes`
     /// passes (after [`Self::initialise`], which builds the neighbour grid); the state is
     /// left as it was. For the term costs `seawall check` measures.
     pub fn time_fluid_pass(&mut self, passes: usize) -> f64 {
-        let p = &self.particles;
-        let (v, rho, alpha) = (p.v.clone(), p.rho.clone(), p.alpha.clone());
         let t0 = Instant::now();
         for _ in 0..passes {
-            self.fluid_pass(&v, &rho, &alpha);
+            self.fluid_pass(State::Own);
         }
         t0.elapsed().as_secs_f64() / passes.max(1) as f64
     }
 
-    /// The step's checks: the particle `failing` found (the first to fail, if any), then
-    /// the boundaries' penetration check.
-    fn check(&self, ext: &dyn ExternalForces<D>, failing: Option<usize>) -> Result<(), StepError> {
-        let validity = Validity::of(&self.params, self.domain.as_ref());
-        let invalid = failing
-            .and_then(|i| validity.failure_of(&self.particles, i).map(|c| (i, c)))
-            .or_else(|| {
-                ext.penetration(&self.particles.x)
-                    .map(|(i, boundary)| (i, Criterion::Penetration { boundary }))
-            });
+    /// The step's checks: the particle `failing` found (the first to fail, if any, with the
+    /// check it failed), then the boundaries' penetration check.
+    fn check(
+        &self,
+        ext: &dyn ExternalForces<D>,
+        failing: Option<(usize, Criterion)>,
+    ) -> Result<(), StepError> {
+        let invalid = failing.or_else(|| {
+            ext.penetration(&self.particles.x)
+                .map(|(i, boundary)| (i, Criterion::Penetration { boundary }))
+        });
         match invalid {
             Some((i, criterion)) => Err(self.error(i, criterion)),
             None => Ok(()),
@@ -621,11 +673,21 @@ impl<const D: usize> Simulation<D> {
     }
 }
 
-/// What a step's last pass over the particles finds for the checks and the next time step.
+/// Which state an evaluation reads beside the positions.
 #[derive(Clone, Copy, Debug)]
+enum State {
+    /// The particles' own velocities, densities and `alpha`.
+    Own,
+    /// The leapfrog's predicted ones.
+    Predicted,
+}
+
+/// What a step's last pass over the particles finds for the checks and the next time step.
+#[derive(Clone, Debug)]
 struct StepScan {
-    /// The first particle (in storage order) that fails a check of [`Validity`].
-    failing: Option<usize>,
+    /// The first particle (in storage order) that fails a check of [`Validity`], and the
+    /// check.
+    failing: Option<(usize, Criterion)>,
     /// The largest `|a|^2`.
     a2: f64,
 }
@@ -639,7 +701,7 @@ impl StepScan {
     /// The scan of two sets of particles together.
     fn merge(self, other: Self) -> Self {
         let failing = match (self.failing, other.failing) {
-            (Some(a), Some(b)) => Some(a.min(b)),
+            (Some(a), Some(b)) => Some(if a.0 <= b.0 { a } else { b }),
             (a, b) => a.or(b),
         };
         Self {
@@ -656,6 +718,30 @@ fn drift_velocity<const D: usize>(v: Vector<D>, xsph: &[Vector<D>], i: usize) ->
     match xsph.get(i) {
         Some(dx) => v + dx,
         None => v,
+    }
+}
+
+/// Whether every component of `a` is finite.
+#[inline]
+fn all_finite<const D: usize>(a: &Vector<D>) -> bool {
+    a.iter().all(|c| c.is_finite())
+}
+
+/// The velocity `v` had before the leapfrog's last kick by `a` over `tau`, which leaves it
+/// as it was where `a` is not finite (see [`Simulation::leapfrog`]).
+#[inline]
+fn velocity_before_kick<const D: usize>(v: Vector<D>, a: &Vector<D>, tau: f64) -> Vector<D> {
+    if all_finite(a) { v - a * tau } else { v }
+}
+
+/// The density `rho` had before the leapfrog's last kick by `drho` over `tau`, which leaves
+/// it as it was where `drho` is not finite.
+#[inline]
+fn density_before_kick(rho: f64, drho: f64, tau: f64) -> f64 {
+    if drho.is_finite() {
+        rho - drho * tau
+    } else {
+        rho
     }
 }
 
@@ -874,12 +960,115 @@ mod tests {
             .find_map(|_| sim.step(&mut NoExternalForces).err())
             .expect("must fail");
         assert!(matches!(err.criterion, Criterion::DensityBand { .. }));
-        assert_eq!(sim.last_good().len(), sim.particles.len());
+        assert!(sim.rewind(), "the failed step is undone");
+        assert!(!sim.rewind(), "once");
         let msg = err.to_string();
         assert!(
             msg.contains("particle") && msg.contains("density") && msg.contains("step"),
             "{msg}"
         );
+    }
+
+    /// Makes particle `index`'s acceleration NaN at evaluation `at` (counting from 1).
+    struct Poison {
+        at: usize,
+        calls: usize,
+        index: usize,
+    }
+
+    impl<const D: usize> ExternalForces<D> for Poison {
+        fn add_rates(&mut self, _: &FluidView<'_, D>, acc: &mut [Vector<D>], _: &mut [f64]) {
+            self.calls += 1;
+            if self.calls == self.at {
+                acc[self.index][0] = f64::NAN;
+            }
+        }
+    }
+
+    /// The particles' state, ordered by id: positions, velocities, densities, alphas.
+    type ById<const D: usize> = Vec<(Vector<D>, Vector<D>, f64, f64)>;
+
+    fn by_id<const D: usize>(p: &Particles<D>) -> ById<D> {
+        let mut out = vec![(Vector::zeros(), Vector::zeros(), 0.0, 0.0); p.len()];
+        for i in 0..p.len() {
+            let alpha = p.alpha.get(i).copied().unwrap_or(0.0);
+            out[p.id[i] as usize] = (p.x[i], p.v[i], p.rho[i], alpha);
+        }
+        out
+    }
+
+    /// A rewind after a step gives back the state before it, particle by particle, to
+    /// 1e-12 of each field's scale, with both integrators, with and without XSPH, with
+    /// summation density and with a variable alpha; and after a step that failed on a NaN
+    /// acceleration, whose particle keeps its half-step values.
+    #[test]
+    fn a_rewind_gives_back_the_state_before_the_last_step() {
+        let variants = [
+            (
+                IntegratorKind::Leapfrog,
+                0.0,
+                DensityMode::Continuity,
+                false,
+            ),
+            (IntegratorKind::Leapfrog, 0.5, DensityMode::Continuity, true),
+            (IntegratorKind::Leapfrog, 0.5, DensityMode::Summation, false),
+            (
+                IntegratorKind::PredictorCorrector,
+                0.5,
+                DensityMode::Continuity,
+                true,
+            ),
+            (
+                IntegratorKind::PredictorCorrector,
+                0.0,
+                DensityMode::Summation,
+                false,
+            ),
+        ];
+        for (integrator, xsph_eps, density, variable) in variants {
+            for poison in [false, true] {
+                let mut p = params::<2>(integrator);
+                p.xsph_eps = xsph_eps;
+                p.density = density;
+                if variable {
+                    p.variable_alpha = Some(crate::VariableAlpha {
+                        alpha_min: 0.1,
+                        alpha_max: 1.0,
+                        decay: 0.2,
+                    });
+                }
+                let mut sim = Simulation::new(p, spinning_ball::<2>(0.1, 0.01));
+                assert!(!sim.rewind(), "nothing to rewind before a step");
+                // The evaluation whose rates advance the third step to its end (the first
+                // evaluation is at the start; the predictor-corrector's second of a step is
+                // the next step's).
+                let third = match integrator {
+                    IntegratorKind::Leapfrog => 4,
+                    IntegratorKind::PredictorCorrector => 6,
+                };
+                let mut ext = Poison {
+                    at: if poison { third } else { 0 },
+                    calls: 0,
+                    index: 7,
+                };
+                for _ in 0..2 {
+                    sim.step(&mut ext).unwrap();
+                }
+                let (before, time, step) = (by_id(&sim.particles), sim.time, sim.step);
+                let result = sim.step(&mut ext);
+                assert_eq!(result.is_err(), poison, "{integrator:?} {result:?}");
+                assert!(sim.rewind());
+                assert_eq!((sim.time, sim.step), (time, step));
+                let after = by_id(&sim.particles);
+                let label = format!("{integrator:?} xsph {xsph_eps} {density:?} {variable}");
+                for (id, (b, a)) in before.iter().zip(&after).enumerate() {
+                    assert!((b.0 - a.0).norm() <= 1e-12 * 0.1, "x of {id}, {label}");
+                    assert!((b.1 - a.1).norm() <= 1e-12, "v of {id}, {label}");
+                    assert!((b.2 - a.2).abs() <= 1e-12 * 1000.0, "rho of {id}, {label}");
+                    assert!((b.3 - a.3).abs() <= 1e-12, "alpha of {id}, {label}");
+                }
+            }
+        }
     }
 
     /// Removed particles take their rates with them: the others keep theirs, in order, and

@@ -30,7 +30,7 @@ pub use kernel::KernelKind;
 pub use params::{
     ArtificialStress, DensityDiffusion, DensityMode, FluidParams, IntegratorKind, VariableAlpha,
 };
-pub use particles::{Kept, Particles, Snapshot};
+pub use particles::Particles;
 
 /// A point or vector in `D` dimensions.
 pub type Vector<const D: usize> = nalgebra::SVector<f64, D>;

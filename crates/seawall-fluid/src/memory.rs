@@ -9,35 +9,35 @@
 //! 321 133, 205.1 against 201.4 MiB (+1.8 %); 2D, 399 618 and 10 738, 63.5 against 68.5 MiB
 //! (-7.4 %); 999 698 and 16 975, 146.2 against 158.0 MiB (-7.4 %).
 
-use crate::{FluidParams, IntegratorKind, Kept};
+use crate::{FluidParams, IntegratorKind};
 
 /// Resident memory of the program itself with a tiny scene (`seawall bench --particles
 /// 1000`: 7.7 MB).
 pub const BASELINE_BYTES: usize = 8 << 20;
 
 /// Bytes held per fluid particle in `dim` dimensions: the particle fields (`16 D + 12`: the
-/// mass is one number for all) and the
-/// single-precision copy of them kept as the last good state (the positions and the fields of
-/// `kept`, [`Kept::bytes_per_particle`]), the rates (`8 D + 24`, and `8 D` more for the XSPH
-/// corrections with XSPH on), the predicted velocity and density (`8 D + 8`), the sort's order and
-/// cell keys (`8`; the leapfrog gathers through the predicted arrays, the predictor-corrector
-/// through a new array per field, `8 D` more), the predictor-corrector's saved positions (`8 D`);
-/// with a `relaxation`, the initial velocities it gives back at its end (`8 D`; the scene's
-/// positions and velocities are dropped once the particles are made). A frame is streamed from the
-/// particles' arrays and adds nothing (but its ids, 8 bytes, when asked for). With a per-particle
-/// alpha (Balsara switch or variable alpha) the switch state and the pair alpha add 24; with
-/// variable alpha, alpha itself and its predicted value 16 more (its last good copy is one of
-/// `kept`). (Measured on the 2D dam break at dp = 0.2 mm, 163 306 particles, 5 steps, before the
-/// frame change: both switches on raise the peak by 4.8 MiB, 31 bytes per particle, against the 48
-/// counted here.)
-pub fn bytes_per_particle<const D: usize>(
-    params: &FluidParams<D>,
-    relaxation: bool,
-    kept: Kept,
-) -> usize {
+/// mass is one number for all), the rates (`8 D + 24`, and `8 D` more for the XSPH corrections
+/// with XSPH on, twice: the leapfrog keeps those of its drift for a rewind), the predicted
+/// velocity and density (`8 D + 8`), the sort's order and cell keys (`8`; the leapfrog gathers
+/// through the predicted arrays, the predictor-corrector through a new array per field, `8 D`
+/// more), the predictor-corrector's saved positions (`8 D`); with a `relaxation`, the initial
+/// velocities it gives back at its end (`8 D`; the scene's positions and velocities are dropped
+/// once the particles are made). No copy of the last good state: a failed step is rewound
+/// ([`crate::Simulation::rewind`]). A frame is streamed from the particles' arrays and adds
+/// nothing (but its ids, 8 bytes, when asked for). With a per-particle alpha (Balsara switch or
+/// variable alpha) the switch state and the pair alpha add 24; with variable alpha, alpha
+/// itself and its predicted value 16 more. (Measured on the 2D dam break at dp = 0.2 mm, 163 306
+/// particles, 5 steps, before the frame change: both switches on raise the peak by 4.8 MiB, 31
+/// bytes per particle, against the 48 counted here.)
+pub fn bytes_per_particle<const D: usize>(params: &FluidParams<D>, relaxation: bool) -> usize {
     let (dim, integrator) = (D, params.integrator);
     let particles = 16 * dim + 12;
-    let rates = 8 * dim + 24 + if params.xsph_eps > 0.0 { 8 * dim } else { 0 };
+    let xsph = match (params.xsph_eps > 0.0, integrator) {
+        (false, _) => 0,
+        (true, IntegratorKind::Leapfrog) => 16 * dim,
+        (true, IntegratorKind::PredictorCorrector) => 8 * dim,
+    };
+    let rates = 8 * dim + 24 + xsph;
     let predicted = 8 * dim + 8;
     let (sort, saved) = if integrator == IntegratorKind::PredictorCorrector {
         (8 * dim + 8, 8 * dim)
@@ -51,22 +51,20 @@ pub fn bytes_per_particle<const D: usize>(
     } else {
         0
     };
-    let last_good = kept.bytes_per_particle(dim, params.variable_alpha.is_some());
-    particles + last_good + rates + predicted + sort + saved + initial + switches + variable
+    particles + rates + predicted + sort + saved + initial + switches + variable
 }
 
 /// The estimated peak resident memory of a run with `params`, `fluid` particles and
 /// `boundary` boundary particles, or wall particles where `filled` (the Adami et al.
-/// walls), with or without a `relaxation`, keeping the fields `kept` of the last good state.
+/// walls), with or without a `relaxation`.
 pub fn estimate<const D: usize>(
     params: &FluidParams<D>,
     (fluid, boundary): (usize, usize),
     filled: bool,
     relaxation: bool,
-    kept: Kept,
 ) -> usize {
     BASELINE_BYTES
-        + bytes_per_particle(params, relaxation, kept) * fluid
+        + bytes_per_particle(params, relaxation) * fluid
         + bytes_per_boundary_particle(D, filled) * boundary
 }
 

@@ -1,5 +1,6 @@
 //! The static walls of a scene: parry shapes, their boundary particles and checks.
 
+use std::borrow::Cow;
 use std::collections::HashSet;
 
 use rayon::prelude::*;
@@ -29,6 +30,29 @@ where
         .map_or(Vector::<D>::zeros(), |(dist, q)| (q - p) / dist)
 }
 
+/// Points `ds` apart on the surfaces `shapes`, in their order; a vertex or an edge that
+/// two surfaces share gives its points once.
+fn surface_points<const D: usize>(
+    shapes: &[<Dim<D> as WallDim<D>>::Shape],
+    ds: f64,
+) -> Vec<Vector<D>>
+where
+    Dim<D>: WallDim<D>,
+{
+    let mut points = Vec::new();
+    let mut seen = HashSet::new();
+    for shape in shapes {
+        for p in <Dim<D> as WallDim<D>>::sample(shape, ds) {
+            // Shared vertices and edges are sampled twice: keep one point per ds/100 cell.
+            let key: [i64; D] = std::array::from_fn(|d| (p[d] / ds * 100.0).round() as i64);
+            if seen.insert(key) {
+                points.push(p);
+            }
+        }
+    }
+    points
+}
+
 /// The walls of a scene in `D` dimensions.
 pub struct Walls<const D: usize>
 where
@@ -36,10 +60,11 @@ where
 {
     specs: Vec<WallSpec>,
     shapes: Vec<<Dim<D> as WallDim<D>>::Shape>,
-    /// The boundary particles sampled on every wall: they exert the force with the
-    /// Monaghan & Kajtar method (spaced `dp / beta`); with the other methods they are only
-    /// written for display (spaced `dp`).
+    /// The boundary particles sampled on every wall, spaced `dp / beta`, that exert the
+    /// Monaghan & Kajtar force; none with the other methods.
     pub particles: BoundaryParticles<D>,
+    /// With the Monaghan & Kos method, the number of points [`Self::points`] draws.
+    drawn: usize,
     /// With the Adami et al. method: the wall particles filling the solid.
     pub wall_particles: Option<WallParticles<D>>,
     /// With the Adami et al. method: the lattice the wall particles sit on, which also
@@ -48,6 +73,8 @@ where
     /// surface.
     lattice: Option<Lattice<D>>,
     method: BoundaryMethod,
+    /// The fluid's particle spacing.
+    dp: f64,
     h: f64,
     c0: f64,
 }
@@ -66,12 +93,6 @@ where
         mass: f64,
     ) -> Result<Self, String> {
         let (dp, h, c0) = (fluid.dp, fluid.h, fluid.c0);
-        // Monaghan & Kajtar needs the boundary particles at dp / beta; with the other
-        // methods they are only drawn (walls.vtu), so one per fluid spacing is enough.
-        let ds = match params.method {
-            BoundaryMethod::MonaghanKajtar => dp / params.spacing_ratio,
-            BoundaryMethod::MonaghanKos | BoundaryMethod::Adami => dp,
-        };
         let lattice = match params.method {
             BoundaryMethod::Adami => Some(Lattice {
                 anchor: lattice_anchor::<D>(specs),
@@ -79,21 +100,25 @@ where
             }),
             BoundaryMethod::MonaghanKajtar | BoundaryMethod::MonaghanKos => None,
         };
-        let mut shapes = Vec::with_capacity(specs.len());
-        let mut points = Vec::new();
-        let mut seen = HashSet::new();
-        for (i, spec) in specs.iter().enumerate() {
-            let shape =
-                <Dim<D> as WallDim<D>>::surface(spec).map_err(|e| format!("walls[{i}]: {e}"))?;
-            for p in <Dim<D> as WallDim<D>>::sample(&shape, ds) {
-                // Shared vertices and edges are sampled twice: keep one point per ds/100 cell.
-                let key: [i64; D] = std::array::from_fn(|d| (p[d] / ds * 100.0).round() as i64);
-                if seen.insert(key) {
-                    points.push(p);
-                }
+        let shapes = specs
+            .iter()
+            .enumerate()
+            .map(|(i, spec)| {
+                <Dim<D> as WallDim<D>>::surface(spec).map_err(|e| format!("walls[{i}]: {e}"))
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        // Monaghan & Kajtar's boundary particles push the fluid, at dp / beta. The Monaghan &
+        // Kos walls push by their surface: their points are only drawn (walls.vtu), one per
+        // fluid spacing, and sampled again when drawn instead of held through the run.
+        let (points, drawn) = match params.method {
+            BoundaryMethod::MonaghanKajtar => {
+                let points = surface_points::<D>(&shapes, dp / params.spacing_ratio);
+                let n = points.len();
+                (points, n)
             }
-            shapes.push(shape);
-        }
+            BoundaryMethod::MonaghanKos => (Vec::new(), surface_points::<D>(&shapes, dp).len()),
+            BoundaryMethod::Adami => (Vec::new(), 0),
+        };
         let particles = BoundaryParticles::new(points, mass, h, params.k, params.spacing_ratio);
         let wall_particles = match &lattice {
             Some(lattice) => {
@@ -114,25 +139,40 @@ where
             specs: specs.to_vec(),
             shapes,
             particles,
+            drawn,
             wall_particles,
             lattice,
             method: params.method,
+            dp,
             h,
             c0,
         })
     }
 
-    /// Number of particles that push the fluid: the wall particles with the Adami et al.
-    /// method, the boundary particles otherwise.
+    /// Number of the particles [`Self::points`] draws.
     pub fn len(&self) -> usize {
-        self.points().len()
+        match (&self.wall_particles, self.method) {
+            (Some(wp), _) => wp.x.len(),
+            (None, BoundaryMethod::MonaghanKajtar) => self.particles.len(),
+            (None, _) => self.drawn,
+        }
     }
 
-    /// Positions of the particles that push the fluid (see [`Self::len`]), for display.
-    pub fn points(&self) -> &[Vector<D>] {
+    /// The walls as points, for display: the wall particles with the Adami et al. method,
+    /// the surface points of [`Self::surface_points`] with the others.
+    pub fn points(&self) -> Cow<'_, [Vector<D>]> {
         match &self.wall_particles {
-            Some(wp) => &wp.x,
-            None => &self.particles.x,
+            Some(wp) => Cow::Borrowed(&wp.x),
+            None => self.surface_points(),
+        }
+    }
+
+    /// Points on the wall surfaces: the boundary particles with the Monaghan & Kajtar
+    /// method, else points one fluid spacing apart (sampled now, not held).
+    pub fn surface_points(&self) -> Cow<'_, [Vector<D>]> {
+        match self.method {
+            BoundaryMethod::MonaghanKajtar => Cow::Borrowed(&self.particles.x),
+            _ => Cow::Owned(surface_points::<D>(&self.shapes, self.dp)),
         }
     }
 

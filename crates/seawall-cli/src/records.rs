@@ -10,6 +10,7 @@
 
 use seawall_boundary::{BodyMotion, BoundaryMethod};
 use seawall_case::Scene;
+use seawall_fluid::memory::WallModel;
 
 use crate::{diagnostics, gauges};
 
@@ -44,7 +45,11 @@ pub fn particles_estimate<const D: usize>(scene: &Scene<D>, particles: (usize, u
     seawall_fluid::memory::estimate(
         &scene.params,
         particles,
-        scene.boundary.method == BoundaryMethod::Adami,
+        match scene.boundary.method {
+            BoundaryMethod::MonaghanKajtar => WallModel::BoundaryParticles,
+            BoundaryMethod::MonaghanKos => WallModel::SurfaceForce,
+            BoundaryMethod::Adami => WallModel::WallParticles,
+        },
         scene.relaxation.is_some(),
     )
 }

@@ -293,9 +293,8 @@ where
 {
     let mut lo = [f64::INFINITY; D];
     let mut hi = [f64::NEG_INFINITY; D];
-    let wall_points = walls
-        .particles
-        .x
+    let surface = walls.surface_points();
+    let wall_points = surface
         .iter()
         .map(|p| std::array::from_fn::<f64, D, _>(|d| p[d]));
     for p in scene.positions.iter().copied().chain(wall_points) {
@@ -538,7 +537,7 @@ where
         ..Progress::default()
     };
     let t_out = Instant::now();
-    write_walls(&opts.out, boundary.walls.points())?;
+    write_walls(&opts.out, &boundary.walls.points())?;
     prog.output_seconds = t_out.elapsed().as_secs_f64();
     let mut boundary = match scene.relaxation.clone() {
         None => boundary,

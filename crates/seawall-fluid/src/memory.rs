@@ -54,34 +54,40 @@ pub fn bytes_per_particle<const D: usize>(params: &FluidParams<D>, relaxation: b
     particles + rates + predicted + sort + saved + initial + switches + variable
 }
 
+/// How a run's walls push the fluid, for what they hold per particle.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum WallModel {
+    /// Monaghan & Kajtar boundary particles.
+    BoundaryParticles,
+    /// Monaghan & Kos forces from the wall surfaces: no particles held (their points are
+    /// sampled again when drawn).
+    SurfaceForce,
+    /// Adami et al. wall particles filling the solid.
+    WallParticles,
+}
+
 /// The estimated peak resident memory of a run with `params`, `fluid` particles and
-/// `boundary` boundary particles, or wall particles where `filled` (the Adami et al.
-/// walls), with or without a `relaxation`.
+/// `boundary` boundary or wall particles of the wall model `walls`, with or without a
+/// `relaxation`.
 pub fn estimate<const D: usize>(
     params: &FluidParams<D>,
     (fluid, boundary): (usize, usize),
-    filled: bool,
+    walls: WallModel,
     relaxation: bool,
 ) -> usize {
     BASELINE_BYTES
         + bytes_per_particle(params, relaxation) * fluid
-        + bytes_per_boundary_particle(D, filled) * boundary
+        + bytes_per_boundary_particle(D, walls) * boundary
 }
 
-/// Bytes held per boundary particle: position, the sort's buffers, and the points of `walls.vtu`
-/// padded to 3D (`16 D + 24`; their mass is one number for all). A wall particle filling the solid
-/// (`filled`) also keeps its surface normal, pressure, density and sound speed (`8 D + 24`).
-/// (SPHERIC Test 2 at dp = 0.05 m, 5 280 fluid particles, `seawall validate spheric2 --quick --set
-/// time.end=0.05 --set output.interval=0.05 --set diagnostics.interval=0.05 --set
-/// boundary.method=M`, 2026-12-18, after the relaxation stopped holding the run's walls beside its
-/// own: Monaghan & Kos walls, 15 130 boundary particles, estimate 12.5 MiB against a peak of 12.4
-/// MiB; Adami walls, 16 332 wall particles, peak 12.6 MiB, against 13.8 MiB when each counted twice
-/// the first figure besides, for the walls' surface particles.)
-pub fn bytes_per_boundary_particle(dim: usize, filled: bool) -> usize {
-    let surface = 16 * dim + 24;
-    if filled {
-        surface + 8 * dim + 24
-    } else {
-        surface
+/// Bytes held per boundary particle of the wall model `walls`: a Monaghan & Kajtar boundary
+/// particle's position (`8 D`; their mass is one number for all), nothing for the Monaghan &
+/// Kos walls, an Adami et al. wall particle's position, surface normal, pressure, density and
+/// sound speed (`16 D + 24`).
+pub fn bytes_per_boundary_particle(dim: usize, walls: WallModel) -> usize {
+    match walls {
+        WallModel::BoundaryParticles => 8 * dim,
+        WallModel::SurfaceForce => 0,
+        WallModel::WallParticles => 16 * dim + 24,
     }
 }

@@ -2,12 +2,14 @@
 //!
 //! Checked against the peak resident memory that `seawall bench --particles N --steps 3
 //! --threads 1 [--dimension 3]` reports beside this estimate (`memory_estimate_bytes`;
-//! 2026-12-20, after the last good state went to single precision, the leapfrog's sort began
-//! to gather through the predicted arrays, the time step's signal speeds were kept per chunk
-//! of the pass and the boundary particles' mass became one number): 3D, 400 554 fluid and
-//! 174 928 boundary particles, estimate 90.3 MiB against 86.5 MiB (+4.4 %); 997 464 and
-//! 321 133, 205.1 against 201.4 MiB (+1.8 %); 2D, 399 618 and 10 738, 63.5 against 68.5 MiB
-//! (-7.4 %); 999 698 and 16 975, 146.2 against 158.0 MiB (-7.4 %).
+//! 2026-12-21, after the mass became one number, the last good state a rewind instead of a
+//! copy, the evaluations stopped copying their inputs and the Monaghan & Kos walls stopped
+//! holding their drawn points): 3D, 400 554 fluid and 174 928 (drawn) boundary particles,
+//! estimate 64.5 MiB against 66.7 MiB (-3.2 %); 997 464 and 321 133, 148.8 against 155.3 MiB
+//! (-4.2 %); 2D, 399 618 and 10 738, 52.4 against 57.5 MiB (-8.9 %); 999 698 and 16 975, 118.9
+//! against 131.0 MiB (-9.3 %). SPHERIC test 2 at 98 368 particles with Adami walls: `seawall
+//! check cases/spheric2_dam_break_3d.yaml` 30.9 MiB against the peak of `seawall run` of it
+//! with `--max-steps 30 --threads 2`, 34.9 MiB (-11.5 %).
 
 use crate::{FluidParams, IntegratorKind};
 

@@ -142,6 +142,53 @@ fn a_diverging_run_names_particle_step_and_criterion_and_keeps_the_last_good_fra
     assert!(out.path().join("frames/frame_00000.vtu").exists());
 }
 
+/// A run that fails after t = 0 writes, as its last frame, the state before the failed step
+/// (rewound, not the failed state): one step's time before the failure.
+#[test]
+fn a_run_that_stops_writes_the_state_before_the_failed_step() {
+    let scene = case(
+        "dam_break_2d.yaml",
+        &[
+            "resolution.dp=0.005715",
+            "relaxation=null",
+            "limits.density_band=1.01",
+            "output.interval=0.001",
+        ],
+    )
+    .build::<2>()
+    .unwrap();
+    let out = tempfile::tempdir().unwrap();
+    let err = match run(&mut scene.clone(), &options(out.path()), &mut |_| {}) {
+        Err(RunError::Diverged(e)) => e,
+        other => panic!("expected a divergence after t = 0, got {other:?}"),
+    };
+    assert!(err.step > 1, "{err}");
+    let pvd = fs::read_to_string(out.path().join("frames/run.pvd")).unwrap();
+    let times: Vec<f64> = pvd
+        .split("timestep=\"")
+        .skip(1)
+        .map(|t| t.split('"').next().unwrap().parse().unwrap())
+        .collect();
+    // Frame 0, then the last good state, before the first output time.
+    assert_eq!(times.len(), 2, "{pvd}");
+    let good = times[1];
+    assert!(
+        good > 0.0 && good < err.time && good < 0.001,
+        "{good} {}",
+        err.time
+    );
+    // One step back: the step before the failed one had a like size.
+    let last_dt = err.time - good;
+    assert!(
+        last_dt > 0.2 * good / (err.step - 1) as f64,
+        "{last_dt} {good}"
+    );
+    assert!(
+        last_dt < 5.0 * good / (err.step - 1) as f64,
+        "{last_dt} {good}"
+    );
+}
+
 /// Every file of `dir/frames` with its bytes.
 fn frames(dir: &Path) -> Vec<(String, Vec<u8>)> {
     files(&dir.join("frames"))

@@ -46,27 +46,62 @@ pub fn tait_sound_speed(rho: f64, rho0: f64, c0: f64, gamma: f64) -> f64 {
     c0 * (rho / rho0).powf(0.5 * (gamma - 1.0))
 }
 
-/// [`tait_pressure`] and [`tait_sound_speed`] from one power: with `x = rho/rho0`,
-/// `P = B (x^gamma - 1)` and `c = c0 sqrt(x^gamma / x)`, so the pair pass evaluates one
-/// `powf` per particle instead of two.
-#[inline(always)]
-pub fn tait_pressure_and_sound_speed(rho: f64, rho0: f64, c0: f64, gamma: f64) -> (f64, f64) {
-    let x = rho / rho0;
-    let x_gamma = x.powf(gamma);
-    (
-        tait_stiffness(rho0, c0, gamma) * (x_gamma - 1.0),
-        c0 * (x_gamma / x).sqrt(),
-    )
+/// The Tait EOS of the fluid, seed eq (35), as the fluid pass evaluates it per particle:
+/// for water's exponent `gamma = 7` from products alone (`x^7 = (x^3)^2 x` and `c = c0 x^3`
+/// with `x = rho/rho0`, within a few units in the last place of [`tait_pressure`] and
+/// [`tait_sound_speed`], with no `powf`, so that loops over particles vectorise); for any
+/// other exponent from those two.
+#[derive(Clone, Copy, Debug)]
+pub struct Tait {
+    /// Reference density `rho0` [kg/m^3].
+    pub rho0: f64,
+    /// Reference speed of sound `c0` [m/s].
+    pub c0: f64,
+    /// The exponent `gamma`.
+    pub gamma: f64,
 }
 
-/// [`tait_pressure_and_sound_speed`] for water's exponent `gamma = 7`, from products alone:
-/// `x^7 = (x^3)^2 x` and `c = c0 x^3`, with no `powf` or `sqrt`, so that a loop over the
-/// particles vectorises. Within a few units in the last place of the general form.
-#[inline(always)]
-pub fn tait_pressure_and_sound_speed_gamma7(rho: f64, rho0: f64, c0: f64) -> (f64, f64) {
-    let x = rho / rho0;
-    let x3 = x * x * x;
-    (tait_stiffness(rho0, c0, 7.0) * (x3 * x3 * x - 1.0), c0 * x3)
+impl Tait {
+    /// Whether the exponent is water's 7 (the products' form).
+    #[inline(always)]
+    pub fn is_water(&self) -> bool {
+        self.gamma == 7.0
+    }
+
+    /// `P / rho^2` [m^5/(kg s^2)] for `gamma = 7`: `B ((rho/rho0)^7 - 1) / rho^2`.
+    #[inline(always)]
+    pub fn water_pressure_over_density_squared(&self, rho: f64) -> f64 {
+        let x = rho / self.rho0;
+        let x3 = x * x * x;
+        tait_stiffness(self.rho0, self.c0, 7.0) * (x3 * x3 * x - 1.0) / (rho * rho)
+    }
+
+    /// `P / rho^2` [m^5/(kg s^2)], with `P` from seed eq (35).
+    #[inline(always)]
+    pub fn pressure_over_density_squared(&self, rho: f64) -> f64 {
+        if self.is_water() {
+            self.water_pressure_over_density_squared(rho)
+        } else {
+            tait_pressure(rho, self.rho0, self.c0, self.gamma) / (rho * rho)
+        }
+    }
+
+    /// The speed of sound [m/s] for `gamma = 7`: `c0 (rho/rho0)^3`.
+    #[inline(always)]
+    pub fn water_sound_speed(&self, rho: f64) -> f64 {
+        let x = rho / self.rho0;
+        self.c0 * (x * x * x)
+    }
+
+    /// The speed of sound [m/s], [`tait_sound_speed`].
+    #[inline(always)]
+    pub fn sound_speed(&self, rho: f64) -> f64 {
+        if self.is_water() {
+            self.water_sound_speed(rho)
+        } else {
+            tait_sound_speed(rho, self.rho0, self.c0, self.gamma)
+        }
+    }
 }
 
 /// Density at which the Tait EOS gives pressure `p` (the inverse of [`tait_pressure`]).
@@ -92,23 +127,23 @@ mod tests {
             / (2.0 * e);
         let c = tait_sound_speed(1010.0, 1000.0, 20.0, 7.0);
         assert!((c * c - dpdrho).abs() / dpdrho < 1e-8);
-        // The one-power form agrees to rounding, compressed and stretched.
+        // The products' form for water agrees to rounding, compressed and stretched.
+        let water = Tait {
+            rho0: 1000.0,
+            c0: 20.0,
+            gamma: 7.0,
+        };
         for rho in [940.0, 1000.0, 1010.0, 1300.0] {
-            let (p1, c1) = tait_pressure_and_sound_speed(rho, 1000.0, 20.0, 7.0);
             let (p0, c0) = (
                 tait_pressure(rho, 1000.0, 20.0, 7.0),
                 tait_sound_speed(rho, 1000.0, 20.0, 7.0),
             );
-            assert!(
-                (p1 - p0).abs() <= 1e-12 * p0.abs().max(1.0),
-                "{rho}: {p1} {p0}"
-            );
-            assert!((c1 - c0).abs() <= 1e-14 * c0, "{rho}: {c1} {c0}");
-            let (p7, c7) = tait_pressure_and_sound_speed_gamma7(rho, 1000.0, 20.0);
+            let p7 = water.pressure_over_density_squared(rho) * rho * rho;
             assert!(
                 (p7 - p0).abs() <= 1e-12 * p0.abs().max(1.0),
                 "{rho}: {p7} {p0}"
             );
+            let c7 = water.sound_speed(rho);
             assert!((c7 - c0).abs() <= 1e-14 * c0, "{rho}: {c7} {c0}");
         }
     }

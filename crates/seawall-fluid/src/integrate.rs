@@ -302,7 +302,6 @@ impl<const D: usize> Simulation<D> {
         retain(&mut r.drho, &keep);
         retain(&mut r.xsph, &keep);
         retain(&mut r.p_rho2, &keep);
-        retain(&mut r.c, &keep);
         retain(&mut r.switch, &keep);
         retain(&mut r.alpha_eff, &keep);
     }

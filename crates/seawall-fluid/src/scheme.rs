@@ -10,7 +10,7 @@
 
 use rayon::prelude::*;
 
-use crate::eos::{tait_pressure_and_sound_speed, tait_pressure_and_sound_speed_gamma7};
+use crate::eos::Tait;
 use crate::equations::{
     artificial_stress_coefficient, artificial_viscosity, balsara_switch, continuity,
     hydrostatic_density_difference, inverse_distance_and_mean_density,
@@ -40,10 +40,10 @@ pub struct Rates<const D: usize> {
     /// of its particles: all that the time step's sound and viscous condition needs. Sized
     /// by the pass.
     pub signal: Vec<f64>,
-    /// `P / rho^2` [m^5/(kg s^2)], with `P` from the EOS at the evaluated density.
+    /// `P / rho^2` [m^5/(kg s^2)], with `P` from the EOS at the evaluated density. (The
+    /// speed of sound is not held: the pass computes it from the density, per particle and
+    /// per block of neighbours, [`Tait::sound_speed`].)
     pub p_rho2: Vec<f64>,
-    /// Speed of sound [m/s] at the evaluated density.
-    pub c: Vec<f64>,
     /// With a per-particle `alpha` ([`FluidParams::per_particle_alpha`]): Balsara's switch
     /// and the rate of the variable `alpha` from the last evaluation; empty otherwise.
     pub switch: Vec<Switch>,
@@ -82,7 +82,6 @@ impl<const D: usize> Rates<D> {
             self.xsph = Vec::new();
         }
         self.p_rho2.resize(n, 0.0);
-        self.c.resize(n, 0.0);
         if !self.switch.is_empty() {
             self.switch.resize(n, Switch::START);
         }
@@ -137,9 +136,10 @@ fn pair_chunk(n: usize) -> usize {
 }
 
 /// [`LANES`] candidate neighbours as struct-of-arrays, so that the pair loop works on
-/// whole vectors. Padding lanes lie at [`PAD_X`] with zero velocity, pressure and sound
-/// speed, and unit density, so every quantity computed from them stays finite (and, out of
-/// the support, is discarded). Every particle has the same mass ([`PairConsts::mass`]).
+/// whole vectors. Padding lanes lie at [`PAD_X`] with zero velocity and pressure and unit
+/// density, so every quantity computed from them stays finite (and, out of the support, is
+/// discarded). Every particle has the same mass ([`PairConsts::mass`]). The sound speeds
+/// are computed from the densities once the lanes are set ([`Block::set_sound_speeds`]).
 #[derive(Clone, Copy)]
 struct Block<const D: usize> {
     x: [[f64; LANES]; D],
@@ -192,7 +192,20 @@ impl<const D: usize> Block<D> {
         }
         self.rho[l] = inp.rho[b];
         self.p_rho2[l] = inp.p_rho2[b];
-        self.c[l] = inp.c[b];
+    }
+
+    /// The lanes' sound speeds from their densities, a whole block at once.
+    #[inline(always)]
+    fn set_sound_speeds(&mut self, eos: &Tait) {
+        if eos.is_water() {
+            for l in 0..LANES {
+                self.c[l] = eos.water_sound_speed(self.rho[l]);
+            }
+        } else {
+            for l in 0..LANES {
+                self.c[l] = eos.sound_speed(self.rho[l]);
+            }
+        }
     }
 }
 
@@ -202,7 +215,8 @@ struct Inputs<'a, const D: usize> {
     v: &'a [Vector<D>],
     rho: &'a [f64],
     p_rho2: &'a [f64],
-    c: &'a [f64],
+    /// The equation of state, for the sound speeds.
+    eos: Tait,
     /// The mass of every particle.
     mass: f64,
     /// Each particle's viscosity coefficient; empty without a per-particle `alpha`.
@@ -269,6 +283,9 @@ impl<const D: usize> Candidates<D> {
             let b = self.index[at as usize] as usize;
             self.near[k / LANES].set_lane(k % LANES, inp, b);
         }
+        for blk in &mut self.near {
+            blk.set_sound_speeds(&inp.eos);
+        }
         if !inp.alpha.is_empty() {
             self.near_alphas.resize(blocks, BlockAlpha::PADDING);
             if let Some(last) = self.near_alphas.last_mut() {
@@ -301,6 +318,7 @@ impl<const D: usize> Candidates<D> {
             for (lane, &b) in index.iter().enumerate() {
                 blk.set_lane(lane, inp, b as usize);
             }
+            blk.set_sound_speeds(&inp.eos);
         }
         if !inp.alpha.is_empty() {
             self.alphas.clear();
@@ -529,7 +547,8 @@ pub fn fluid_rates<
     let eps = params.xsph_eps;
     let n = x.len();
 
-    pressure_and_sound_speed(rho, rho0, c0, gamma, &mut out.p_rho2, &mut out.c);
+    let eos = Tait { rho0, c0, gamma };
+    pressure_over_density_squared(rho, &eos, &mut out.p_rho2);
     // Each particle's viscosity coefficient, with Balsara's switch of the last evaluation.
     let variable = params.variable_alpha;
     if ALPHA {
@@ -547,7 +566,7 @@ pub fn fluid_rates<
         v,
         rho,
         p_rho2: &out.p_rho2,
-        c: &out.c,
+        eos,
         mass,
         alpha: if ALPHA { &out.alpha_eff } else { &[] },
     };
@@ -584,6 +603,7 @@ pub fn fluid_rates<
                 curl: [[0.0; LANES]; 3],
             };
             let alpha_a = if ALPHA { inp.alpha[a] } else { 0.0 };
+            let c_a = eos.sound_speed(rho[a]);
             let (blocks, alphas) = if select_near {
                 cand.select_near(&x[a], k.s2, &inp);
                 (&cand.near, &cand.near_alphas)
@@ -604,7 +624,7 @@ pub fn fluid_rates<
                     &v[a],
                     rho[a],
                     inp.p_rho2[a],
-                    inp.c[a],
+                    c_a,
                     alpha_a,
                     blk,
                     blk_alpha,
@@ -620,7 +640,7 @@ pub fn fluid_rates<
             let vis_a = (0..LANES)
                 .map(|l| k.h * sums.vis[l] / sums.vis_den[l])
                 .fold(0.0, |m, r| if r > m { r } else { m });
-            *signal = signal.max(inp.c[a] + vis_a);
+            *signal = signal.max(c_a + vis_a);
             if let Some(sw) = switch.as_mut().map(|s| &mut s[i]) {
                 let div: f64 = grad.div.iter().sum();
                 let curl = grad
@@ -629,7 +649,6 @@ pub fn fluid_rates<
                     .map(|c| c.iter().sum::<f64>().powi(2))
                     .sum::<f64>()
                     .sqrt();
-                let c_a = inp.c[a];
                 sw.balsara = balsara_switch(div, curl, c_a, h);
                 sw.dalpha = match variable {
                     Some(va) => morris_monaghan_alpha_rate(
@@ -657,44 +676,21 @@ pub fn fluid_rates<
     for_each_chunk(acc, drho, xsph, signal, switch, &chunk);
 }
 
-/// Pressure over density squared and sound speed of each particle (eq 35), once per
-/// evaluation; for `gamma = 7` from products ([`tait_pressure_and_sound_speed_gamma7`]).
-fn pressure_and_sound_speed(
-    rho: &[f64],
-    rho0: f64,
-    c0: f64,
-    gamma: f64,
-    p_rho2: &mut [f64],
-    c: &mut [f64],
-) {
-    if gamma == 7.0 {
-        for_each_eos(rho, p_rho2, c, |r| {
-            tait_pressure_and_sound_speed_gamma7(r, rho0, c0)
-        });
-    } else {
-        for_each_eos(rho, p_rho2, c, |r| {
-            tait_pressure_and_sound_speed(r, rho0, c0, gamma)
-        });
-    }
-}
-
-/// `p_rho2[a] = P / rho^2` and `c[a]` from `(P, c) = eos(rho[a])`, in chunks in parallel.
-#[inline(always)]
-fn for_each_eos(
-    rho: &[f64],
-    p_rho2: &mut [f64],
-    c: &mut [f64],
-    eos: impl Fn(f64) -> (f64, f64) + Sync,
-) {
+/// `p_rho2[a] = P / rho^2` of each particle (eq 35), once per evaluation, in chunks in
+/// parallel (the test of the exponent outside the loop, so that water's loop vectorises).
+fn pressure_over_density_squared(rho: &[f64], eos: &Tait, p_rho2: &mut [f64]) {
     p_rho2
         .par_chunks_mut(MIN_CHUNK)
-        .zip(c.par_chunks_mut(MIN_CHUNK))
         .zip(rho.par_chunks(MIN_CHUNK))
-        .for_each(|((p, c), rho)| {
-            for ((p, c), &r) in p.iter_mut().zip(c.iter_mut()).zip(rho) {
-                let (pressure, sound) = eos(r);
-                *p = pressure / (r * r);
-                *c = sound;
+        .for_each(|(p, rho)| {
+            if eos.is_water() {
+                for (p, &r) in p.iter_mut().zip(rho) {
+                    *p = eos.water_pressure_over_density_squared(r);
+                }
+            } else {
+                for (p, &r) in p.iter_mut().zip(rho) {
+                    *p = eos.pressure_over_density_squared(r);
+                }
             }
         });
 }
@@ -787,6 +783,7 @@ fn optional_chunks<T: Send>(
 mod tests {
     use super::*;
     use crate::VariableAlpha;
+    use crate::eos::{tait_pressure, tait_sound_speed};
     use crate::kernel::WendlandC2;
 
     /// A uniform number in [-1, 1) from a 64-bit LCG.
@@ -831,11 +828,9 @@ mod tests {
         fluid_rates::<_, D, false, false, true, false>(
             kernel, &par, &grid, &x, &v, &rho, &alpha, mass, &mut out,
         );
-        let p_rho2 = |a: usize| {
-            let (p, _) = tait_pressure_and_sound_speed(rho[a], par.rho0, par.c0, par.gamma);
-            p / (rho[a] * rho[a])
-        };
-        let sound = |a: usize| tait_pressure_and_sound_speed(rho[a], par.rho0, par.c0, par.gamma).1;
+        let p_rho2 =
+            |a: usize| tait_pressure(rho[a], par.rho0, par.c0, par.gamma) / (rho[a] * rho[a]);
+        let sound = |a: usize| tait_sound_speed(rho[a], par.rho0, par.c0, par.gamma);
         let va = par.variable_alpha.unwrap();
         for a in 0..n {
             let (mut acc, mut acc_size) = (Vector::<D>::zeros(), 0.0);

@@ -31,6 +31,19 @@ pub trait WallDim<const D: usize> {
     }
     /// Whether `p` lies strictly inside the (closed) box `[min, max]`, via parry's cuboid.
     fn inside_box(min: &[f64], max: &[f64], p: &Vector<D>) -> bool;
+    /// The corners of the box around the surface's vertices (and so around all of it).
+    fn bounds(shape: &Self::Shape) -> (Vector<D>, Vector<D>);
+}
+
+/// The box `(lo, hi)` around `points`.
+fn bounds_of<const D: usize>(points: impl Iterator<Item = Vector<D>>) -> (Vector<D>, Vector<D>) {
+    points.fold(
+        (
+            Vector::<D>::repeat(f64::INFINITY),
+            Vector::<D>::repeat(f64::NEG_INFINITY),
+        ),
+        |(lo, hi), p| (lo.inf(&p), hi.sup(&p)),
+    )
 }
 
 /// Points `a + (b - a) k / n` for `k = 0..=n`, `n = ceil(|b - a| / ds)`.
@@ -105,6 +118,10 @@ impl WallDim<2> for Dim<2> {
         let half = P::new(0.5 * (max[0] - min[0]), 0.5 * (max[1] - min[1]));
         let centre = P::new(0.5 * (max[0] + min[0]), 0.5 * (max[1] + min[1]));
         parry2d_f64::shape::Cuboid::new(half).contains_local_point(P::new(p[0], p[1]) - centre)
+    }
+
+    fn bounds(shape: &Self::Shape) -> (Vector<2>, Vector<2>) {
+        bounds_of(shape.vertices().iter().map(|p| Vector::<2>::new(p.x, p.y)))
     }
 }
 
@@ -211,6 +228,15 @@ impl WallDim<3> for Dim<3> {
         );
         parry3d_f64::shape::Cuboid::new(half)
             .contains_local_point(P::new(p[0], p[1], p[2]) - centre)
+    }
+
+    fn bounds(shape: &Self::Shape) -> (Vector<3>, Vector<3>) {
+        bounds_of(
+            shape
+                .vertices()
+                .iter()
+                .map(|p| Vector::<3>::new(p.x, p.y, p.z)),
+        )
     }
 }
 

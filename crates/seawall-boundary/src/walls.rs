@@ -176,6 +176,14 @@ where
         }
     }
 
+    /// The box `(lo, hi)` around the wall surfaces (their vertices), `None` without walls.
+    pub fn bounds(&self) -> Option<(Vector<D>, Vector<D>)> {
+        self.shapes
+            .iter()
+            .map(<Dim<D> as WallDim<D>>::bounds)
+            .reduce(|(lo, hi), (l, h)| (lo.inf(&l), hi.sup(&h)))
+    }
+
     /// Whether there are no boundary particles.
     pub fn is_empty(&self) -> bool {
         self.len() == 0

@@ -293,11 +293,10 @@ where
 {
     let mut lo = [f64::INFINITY; D];
     let mut hi = [f64::NEG_INFINITY; D];
-    let surface = walls.surface_points();
-    let wall_points = surface
-        .iter()
-        .map(|p| std::array::from_fn::<f64, D, _>(|d| p[d]));
-    for p in scene.positions.iter().copied().chain(wall_points) {
+    let corners = walls
+        .bounds()
+        .map(|(l, h)| [l, h].map(|c| std::array::from_fn(|d| c[d])));
+    for p in scene.positions.iter().chain(corners.iter().flatten()) {
         for d in 0..D {
             lo[d] = lo[d].min(p[d]);
             hi[d] = hi[d].max(p[d]);
@@ -536,6 +535,11 @@ where
         next_frame: scene.output_interval,
         ..Progress::default()
     };
+    // The particles live in `sim` now. A relaxation checks its gates against the scene's
+    // positions and gives the initial velocities back at its end.
+    if scene.relaxation.is_none() {
+        (scene.positions, scene.velocities) = (Vec::new(), Vec::new());
+    }
     let t_out = Instant::now();
     write_walls(&opts.out, &boundary.walls.points())?;
     prog.output_seconds = t_out.elapsed().as_secs_f64();
@@ -576,8 +580,6 @@ where
             boundary_of(scene, &[])?
         }
     };
-    scene.velocities = Vec::new();
-    scene.positions = Vec::new();
     sim.initialise(&mut boundary);
     // Phases count the step loop only, like `wall_seconds`.
     sim.phases = PhaseTimes::default();

@@ -9,7 +9,6 @@ use seawall_boundary::{BodyDim, Dim};
 
 use crate::dam_break;
 use crate::run::{RunOptions, RunReport, run};
-use seawall_fluid::diagnostics::mean_neighbours;
 
 /// The 3D dam break (a 0.2 x 0.3 x 0.4 m column), embedded like the 2D one.
 const CASE_3D: &str = include_str!("../../../cases/dam_break_3d.yaml");
@@ -110,7 +109,7 @@ where
     let mut neighbours = 0.0;
     let r = run(&mut scene, opts, &mut |sim| {
         if Some(sim.step) == steps {
-            neighbours = mean_neighbours(&sim.particles.x, sim.support());
+            neighbours = sim.mean_neighbours();
         }
     })
     .map_err(|e| e.to_string())?;

@@ -11,6 +11,7 @@
 use rayon::prelude::*;
 
 use crate::eos::tait_elastic_energy;
+use crate::grid::CellGrid;
 use crate::{FluidParams, Particles, Vector, chunk_len};
 
 /// The fewest particles per rayon task of the checks (a check is a few comparisons per
@@ -82,18 +83,18 @@ pub fn lift<const D: usize>(x: &Vector<D>) -> [f64; 3] {
     r
 }
 
-/// Mean number of neighbours within `support` of each particle (itself excluded), through
-/// the sort's order without a sorted copy of `x` (`seawall bench` counts them at its last step,
-/// where a copy would be its peak of memory).
-pub fn mean_neighbours<const D: usize>(x: &[Vector<D>], support: f64) -> f64 {
-    let (grid, order) = crate::grid::CellGrid::build(x, support);
+/// Mean number of neighbours within `support` of each of the points `x` (itself excluded),
+/// stored in the order of `grid`, whose cells are at least `support` wide: the run's own
+/// grid ([`crate::Simulation::mean_neighbours`]), so that counting them (`seawall bench`, at
+/// its last step) holds no sort of its own.
+pub fn mean_neighbours<const D: usize>(x: &[Vector<D>], grid: &CellGrid<D>, support: f64) -> f64 {
     let s2 = support * support;
     let mut pairs = 0usize;
     for p in x {
         grid.for_each_range(p, |range| {
-            pairs += order[range]
+            pairs += x[range]
                 .iter()
-                .filter(|&&q| (x[q as usize] - p).norm_squared() < s2)
+                .filter(|q| (*q - p).norm_squared() < s2)
                 .count();
         });
     }
@@ -329,8 +330,13 @@ mod tests {
 
     #[test]
     fn neighbours_are_counted_within_the_support_without_self() {
-        let x: Vec<Vector<2>> = (0..3).map(|i| Vector::<2>::new(i as f64, 0.0)).collect();
-        assert!((mean_neighbours(&x, 1.5) - 4.0 / 3.0).abs() < 1e-12);
-        assert_eq!(mean_neighbours(&x, 0.5), 0.0);
+        let x: Vec<Vector<2>> = [2.0, 0.0, 1.0].map(|a| Vector::<2>::new(a, 0.0)).to_vec();
+        let count = |support: f64| {
+            let (grid, order) = CellGrid::build(&x, support);
+            let sorted: Vec<_> = order.iter().map(|&o| x[o as usize]).collect();
+            mean_neighbours(&sorted, &grid, support)
+        };
+        assert!((count(1.5) - 4.0 / 3.0).abs() < 1e-12);
+        assert_eq!(count(0.5), 0.0);
     }
 }

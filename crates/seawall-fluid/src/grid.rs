@@ -79,6 +79,18 @@ impl<const D: usize> CellGrid<D> {
     /// holds old index `order[k]`) in which the points must be stored for it to apply.
     /// The sort is stable, so the result does not depend on threads.
     pub fn build(x: &[Vector<D>], cell: f64) -> (Self, Vec<u32>) {
+        let (mut cells, mut order) = (vec![0; x.len()], vec![0; x.len()]);
+        let grid = Self::build_into(x, cell, &mut cells, &mut order);
+        (grid, order)
+    }
+
+    /// [`Self::build`] into storage of the caller's, one entry per point: `cells` (each
+    /// point's cell, free again on return) and `order`.
+    pub fn build_into(x: &[Vector<D>], cell: f64, cells: &mut [u32], order: &mut [u32]) -> Self {
+        assert!(
+            cells.len() == x.len() && order.len() == x.len(),
+            "one entry per point"
+        );
         // The bounding box and each point's cell in parallel (a minimum and a maximum do not
         // depend on the order); the counting sort itself is serial.
         let chunk = chunk_len(x.len(), MIN_CHUNK);
@@ -100,32 +112,28 @@ impl<const D: usize> CellGrid<D> {
             cell_start: Vec::new(),
         };
         let ncells: usize = dims.iter().product();
-        let cells: Vec<u32> = x
-            .par_iter()
+        cells
+            .par_iter_mut()
+            .zip(x.par_iter())
             .with_min_len(chunk)
-            .map(|p| grid.cell_of(p) as u32)
-            .collect();
+            .for_each(|(c, p)| *c = grid.cell_of(p) as u32);
         let mut count = vec![0u32; ncells + 1];
-        for &c in &cells {
+        for &c in cells.iter() {
             count[c as usize + 1] += 1;
         }
         for c in 0..ncells {
             count[c + 1] += count[c];
         }
         let mut next = count.clone();
-        let mut order = vec![0u32; x.len()];
         for (i, &c) in cells.iter().enumerate() {
             let slot = &mut next[c as usize];
             order[*slot as usize] = i as u32;
             *slot += 1;
         }
-        (
-            Self {
-                cell_start: count,
-                ..grid
-            },
-            order,
-        )
+        Self {
+            cell_start: count,
+            ..grid
+        }
     }
 
     /// Integer cell coordinates of `p` (clamped into the grid).

@@ -234,6 +234,12 @@ impl<const D: usize> Simulation<D> {
         &self.grid
     }
 
+    /// Mean number of neighbours within the kernel support of each particle, itself
+    /// excluded, over the grid of the last sort (after [`Self::initialise`] and every step).
+    pub fn mean_neighbours(&self) -> f64 {
+        crate::diagnostics::mean_neighbours(&self.particles.x, &self.grid, self.support())
+    }
+
     /// Put the particles, the time and the step count back as they were before the last
     /// step, the last state that passed every check, for the frame a run writes when a
     /// step fails. The state comes back from what the step keeps anyway, with no copy of it
@@ -535,32 +541,50 @@ impl<const D: usize> Simulation<D> {
     /// Re-sort the particles by cell, with the per-particle arrays the step reads after the sort:
     /// the viscosity switches, the last rates for the leapfrog's predicted state, the XSPH
     /// corrections of its drift (for [`Self::rewind`]), and the state at n of the
-    /// predictor-corrector. The rest of the last evaluation's rates (XSPH, `P/rho^2`, `c`,
-    /// the signal speeds) and the leapfrog's predicted state are computed anew after every sort;
-    /// the leapfrog's predicted velocity and density arrays are the gather's buffers meanwhile.
+    /// predictor-corrector. The rest of the last evaluation's rates (XSPH, `P/rho^2`, the
+    /// signal speeds) and the leapfrog's predicted state are computed anew after every sort;
+    /// the leapfrog's predicted velocity and density arrays are the gather's buffers meanwhile,
+    /// and the storage of `P/rho^2` holds the sort's cell keys and order (two `u32` per `f64`),
+    /// so that the sort allocates nothing per step (an array freed and allocated again each
+    /// step leaves its pages resident beside the live ones).
     fn sort(&mut self) {
         let t0 = Instant::now();
-        let (grid, order) = CellGrid::build(&self.particles.x, self.support());
-        self.grid = grid;
-        permute(&mut self.rates.switch, &order);
+        let (n, support) = (self.particles.len(), self.support());
+        let Rates {
+            acc,
+            drho,
+            p_rho2,
+            switch,
+            ..
+        } = &mut self.rates;
+        p_rho2.resize(n, 0.0);
+        let (cells, order) = bytemuck::cast_slice_mut::<f64, u32>(p_rho2).split_at_mut(n);
+        self.grid = CellGrid::build_into(&self.particles.x, support, cells, order);
+        let order = &*order;
+        permute(switch, order);
         match self.params.integrator {
             IntegratorKind::Leapfrog => {
                 let (vectors, scalars) = (&mut self.v_pred, &mut self.rho_pred);
-                let (p, r) = (&mut self.particles, &mut self.rates);
-                for field in [&mut p.x, &mut p.v, &mut r.acc, &mut self.xsph_drift] {
-                    permute_via(field, &order, vectors);
+                let p = &mut self.particles;
+                for field in [&mut p.x, &mut p.v, acc, &mut self.xsph_drift] {
+                    permute_via(field, order, vectors);
                 }
-                for field in [&mut p.rho, &mut p.alpha, &mut r.drho] {
-                    permute_via(field, &order, scalars);
+                for field in [&mut p.rho, &mut p.alpha, drho] {
+                    permute_via(field, order, scalars);
                 }
-                permute(&mut p.id, &order);
+                // The ids through the cell keys, free now.
+                cells
+                    .par_iter_mut()
+                    .zip(order.par_iter())
+                    .for_each(|(c, &o)| *c = p.id[o as usize]);
+                p.id.copy_from_slice(cells);
             }
             IntegratorKind::PredictorCorrector => {
-                self.particles.permute(&order);
-                permute(&mut self.alpha_pred, &order);
-                permute(&mut self.x0, &order);
-                permute(&mut self.v_pred, &order);
-                permute(&mut self.rho_pred, &order);
+                self.particles.permute(order);
+                permute(&mut self.alpha_pred, order);
+                permute(&mut self.x0, order);
+                permute(&mut self.v_pred, order);
+                permute(&mut self.rho_pred, order);
             }
         }
         self.phases.neighbour_search += t0.elapsed().as_secs_f64();

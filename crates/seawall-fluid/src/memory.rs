@@ -18,11 +18,13 @@ use crate::{FluidParams, IntegratorKind};
 pub const BASELINE_BYTES: usize = 8 << 20;
 
 /// Bytes held per fluid particle in `dim` dimensions: the particle fields (`16 D + 12`: the
-/// mass is one number for all), the rates (`8 D + 24`, and `8 D` more for the XSPH corrections
-/// with XSPH on, twice: the leapfrog keeps those of its drift for a rewind), the predicted
-/// velocity and density (`8 D + 8`), the sort's order and cell keys (`8`; the leapfrog gathers
-/// through the predicted arrays, the predictor-corrector through a new array per field, `8 D`
-/// more), the predictor-corrector's saved positions (`8 D`); with a `relaxation`, the initial
+/// mass is one number for all), the rates (`8 D + 16`: acceleration, density rate and
+/// `P/rho^2`, no sound speed; `8 D` more for the XSPH corrections with XSPH on, twice: the
+/// leapfrog keeps those of its drift for a rewind), the predicted velocity and density
+/// (`8 D + 8`), nothing for the sort (its cell keys and order live in the storage of
+/// `P/rho^2`; the leapfrog gathers through the predicted arrays, the predictor-corrector
+/// through a new array per field, `8 D`), the predictor-corrector's saved positions (`8 D`);
+/// with a `relaxation`, the initial
 /// velocities it gives back at its end (`8 D`; the scene's positions and velocities are dropped
 /// once the particles are made). No copy of the last good state: a failed step is rewound
 /// ([`crate::Simulation::rewind`]). A frame is streamed from the particles' arrays and adds
@@ -39,12 +41,12 @@ pub fn bytes_per_particle<const D: usize>(params: &FluidParams<D>, relaxation: b
         (true, IntegratorKind::Leapfrog) => 16 * dim,
         (true, IntegratorKind::PredictorCorrector) => 8 * dim,
     };
-    let rates = 8 * dim + 24 + xsph;
+    let rates = 8 * dim + 16 + xsph;
     let predicted = 8 * dim + 8;
     let (sort, saved) = if integrator == IntegratorKind::PredictorCorrector {
-        (8 * dim + 8, 8 * dim)
+        (8 * dim, 8 * dim)
     } else {
-        (8, 0)
+        (0, 0)
     };
     let initial = if relaxation { 8 * dim } else { 0 };
     let switches = if params.per_particle_alpha() { 24 } else { 0 };

@@ -2,14 +2,13 @@
 //!
 //! Checked against the peak resident memory that `seawall bench --particles N --steps 3
 //! --threads 1 [--dimension 3]` reports beside this estimate (`memory_estimate_bytes`;
-//! 2026-12-21, after the mass became one number, the last good state a rewind instead of a
-//! copy, the evaluations stopped copying their inputs and the Monaghan & Kos walls stopped
-//! holding their drawn points): 3D, 400 554 fluid and 174 928 (drawn) boundary particles,
-//! estimate 64.5 MiB against 66.7 MiB (-3.2 %); 997 464 and 321 133, 148.8 against 155.3 MiB
-//! (-4.2 %); 2D, 399 618 and 10 738, 52.4 against 57.5 MiB (-8.9 %); 999 698 and 16 975, 118.9
-//! against 131.0 MiB (-9.3 %). SPHERIC test 2 at 98 368 particles with Adami walls: `seawall
-//! check cases/spheric2_dam_break_3d.yaml` 30.9 MiB against the peak of `seawall run` of it
-//! with `--max-steps 30 --threads 2`, 34.9 MiB (-11.5 %).
+//! 2026-12-21, session 18, after the sound speed stopped being held and the sort's keys and
+//! order moved into the storage of `P/rho^2`): 3D, 400 554 fluid and 174 928 (drawn) boundary
+//! particles, estimate 58.4 MiB against 60.0 MiB (-2.6 %); 997 464 and 321 133, 133.6 against
+//! 140.8 MiB (-5.1 %); 2D, 399 618 and 10 738, 46.3 against 50.5 MiB (-8.4 %); 999 698 and
+//! 16 975, 103.6 against 112.9 MiB (-8.2 %). SPHERIC test 2 at 98 368 particles with Adami
+//! walls: `seawall check cases/spheric2_dam_break_3d.yaml` 29.4 MiB against the peak of
+//! `seawall run` of it with `--max-steps 30 --threads 2`, 34.4 MiB (-14.6 %).
 
 use crate::{FluidParams, IntegratorKind};
 

@@ -33,6 +33,70 @@ pub trait WallDim<const D: usize> {
     fn inside_box(min: &[f64], max: &[f64], p: &Vector<D>) -> bool;
     /// The corners of the box around the surface's vertices (and so around all of it).
     fn bounds(shape: &Self::Shape) -> (Vector<D>, Vector<D>);
+    /// Where the surface pushes a point at `p` within `max` of it, as the boundary particles
+    /// of each wall push in Monaghan & Kos (1999): `push(y, n)` with the distance `y` and the
+    /// unit normal `n` towards `p`, once for each plane (a line in 2D) of the faces onto which
+    /// `p` projects inside a face (so that a point in a tank's corner feels every wall of it,
+    /// and coplanar faces push once); where `p` projects inside none (beyond a convex edge or
+    /// vertex), once from the nearest point ([`Self::project_within`]).
+    fn for_each_push(
+        shape: &Self::Shape,
+        p: &Vector<D>,
+        max: f64,
+        push: impl FnMut(f64, Vector<D>),
+    );
+}
+
+/// Relative tolerance of the tests whether a point projects inside a face, and whether two
+/// faces lie in one plane.
+const FACE_TOLERANCE: f64 = 1e-9;
+
+/// The planes already pushed from, for [`WallDim::for_each_push`]: a plane is its unit normal
+/// towards the point and its offset along it. Up to eight are remembered (a point near a
+/// corner meets three); beyond that, faces are not deduplicated.
+struct Planes<const D: usize> {
+    seen: [(Vector<D>, f64); 8],
+    len: usize,
+}
+
+impl<const D: usize> Planes<D> {
+    fn new() -> Self {
+        Self {
+            seen: [(Vector::<D>::zeros(), 0.0); 8],
+            len: 0,
+        }
+    }
+
+    /// Whether the plane `(n, offset)` is new, remembering it.
+    fn insert(&mut self, n: Vector<D>, offset: f64) -> bool {
+        let same = |(m, o): &(Vector<D>, f64)| {
+            (m - n).norm() <= FACE_TOLERANCE
+                && (o - offset).abs() <= FACE_TOLERANCE * (1.0 + offset.abs())
+        };
+        if self.seen[..self.len].iter().any(same) {
+            return false;
+        }
+        if self.len < self.seen.len() {
+            self.seen[self.len] = (n, offset);
+            self.len += 1;
+        }
+        true
+    }
+}
+
+/// The push of one face: the distance `y` of `p` from the face's plane through `a` with
+/// unit normal `n`, and the normal towards `p`, when `p` lies within `max` of the plane, off
+/// it, and `inside` (of the face, given the foot of the perpendicular) holds; `None` else.
+fn face_push<const D: usize>(
+    p: &Vector<D>,
+    a: &Vector<D>,
+    n: &Vector<D>,
+    max: f64,
+    inside: impl Fn(&Vector<D>) -> bool,
+) -> Option<(f64, Vector<D>)> {
+    let s = (p - a).dot(n);
+    let y = s.abs();
+    (y < max && y > 0.0 && inside(&(p - n * s))).then(|| (y, n * s.signum()))
 }
 
 /// The box `(lo, hi)` around `points`.
@@ -122,6 +186,46 @@ impl WallDim<2> for Dim<2> {
 
     fn bounds(shape: &Self::Shape) -> (Vector<2>, Vector<2>) {
         bounds_of(shape.vertices().iter().map(|p| Vector::<2>::new(p.x, p.y)))
+    }
+
+    fn for_each_push(
+        shape: &Self::Shape,
+        p: &Vector<2>,
+        max: f64,
+        mut push: impl FnMut(f64, Vector<2>),
+    ) {
+        let v = |q: parry2d_f64::math::Vector| Vector::<2>::new(q.x, q.y);
+        let reach = parry2d_f64::math::Vector::splat(max);
+        let q = parry2d_f64::math::Vector::new(p[0], p[1]);
+        let aabb = parry2d_f64::bounding_volume::Aabb::new(q - reach, q + reach);
+        let mut planes = Planes::new();
+        let mut pushed = false;
+        for i in shape.bvh().intersect_aabb(&aabb) {
+            let seg = shape.segment(i);
+            let (a, b) = (v(seg.a), v(seg.b));
+            let ab = b - a;
+            let len2 = ab.norm_squared();
+            if len2 == 0.0 {
+                continue;
+            }
+            let n = Vector::<2>::new(-ab[1], ab[0]) / len2.sqrt();
+            let inside = |foot: &Vector<2>| {
+                let t = (foot - a).dot(&ab) / len2;
+                (-FACE_TOLERANCE..=1.0 + FACE_TOLERANCE).contains(&t)
+            };
+            if let Some((y, n)) = face_push(p, &a, &n, max, inside)
+                && planes.insert(n, n.dot(&a))
+            {
+                push(y, n);
+                pushed = true;
+            }
+        }
+        if !pushed
+            && let Some((y, foot)) = Self::project_within(shape, p, max)
+            && y > 0.0
+        {
+            push(y, (p - foot) / y);
+        }
     }
 }
 
@@ -237,6 +341,53 @@ impl WallDim<3> for Dim<3> {
                 .iter()
                 .map(|p| Vector::<3>::new(p.x, p.y, p.z)),
         )
+    }
+
+    fn for_each_push(
+        shape: &Self::Shape,
+        p: &Vector<3>,
+        max: f64,
+        mut push: impl FnMut(f64, Vector<3>),
+    ) {
+        let v = |q: parry3d_f64::math::Vector| Vector::<3>::new(q.x, q.y, q.z);
+        let reach = parry3d_f64::math::Vector::splat(max);
+        let q = parry3d_f64::math::Vector::new(p[0], p[1], p[2]);
+        let aabb = parry3d_f64::bounding_volume::Aabb::new(q - reach, q + reach);
+        let mut planes = Planes::new();
+        let mut pushed = false;
+        for i in shape.bvh().intersect_aabb(&aabb) {
+            let tri = shape.triangle(i);
+            let (a, b, c) = (v(tri.a), v(tri.b), v(tri.c));
+            let (ab, ac) = (b - a, c - a);
+            let normal = ab.cross(&ac);
+            let area2 = normal.norm();
+            if area2 == 0.0 {
+                continue;
+            }
+            let n = normal / area2;
+            // Barycentric coordinates of the foot, each within the tolerance of [0, 1].
+            let (d00, d01, d11) = (ab.dot(&ab), ab.dot(&ac), ac.dot(&ac));
+            let det = d00 * d11 - d01 * d01;
+            let inside = |foot: &Vector<3>| {
+                let af = foot - a;
+                let (d20, d21) = (af.dot(&ab), af.dot(&ac));
+                let s = (d11 * d20 - d01 * d21) / det;
+                let t = (d00 * d21 - d01 * d20) / det;
+                s >= -FACE_TOLERANCE && t >= -FACE_TOLERANCE && s + t <= 1.0 + FACE_TOLERANCE
+            };
+            if let Some((y, n)) = face_push(p, &a, &n, max, inside)
+                && planes.insert(n, n.dot(&a))
+            {
+                push(y, n);
+                pushed = true;
+            }
+        }
+        if !pushed
+            && let Some((y, foot)) = Self::project_within(shape, p, max)
+            && y > 0.0
+        {
+            push(y, (p - foot) / y);
+        }
     }
 }
 

@@ -198,18 +198,18 @@ where
     }
 
     /// The Monaghan & Kos (1999) acceleration every wall gives a point at `p`, along each
-    /// wall's normal, within `2h` of it. Bodies feel it too: it is their contact force
-    /// with the walls.
+    /// wall's normal, within `2h` of it: from every plane of a wall's faces that `p` projects
+    /// onto inside a face, as their boundary particles along each wall would push (so a point
+    /// in a tank's corner feels each wall of the corner), or from the nearest point beyond a
+    /// convex edge ([`WallDim::for_each_push`]). Bodies feel it too: it is their contact
+    /// force with the walls.
     pub fn monaghan_kos(&self, p: &Vector<D>) -> Vector<D> {
         let range = 2.0 * self.h;
         let mut acc = Vector::<D>::zeros();
         for shape in &self.shapes {
-            let Some((y, foot)) = <Dim<D> as WallDim<D>>::project_within(shape, p, range) else {
-                continue;
-            };
-            if y < range && y > 0.0 {
-                acc += (p - foot) / y * monaghan_kos_acceleration(y, self.h, self.c0);
-            }
+            <Dim<D> as WallDim<D>>::for_each_push(shape, p, range, |y, n| {
+                acc += n * monaghan_kos_acceleration(y, self.h, self.c0);
+            });
         }
         acc
     }
@@ -560,6 +560,57 @@ mod tests {
         assert!(near[2] > 5.0 * far[2] && far[2] > 0.0, "{near:?} {far:?}");
         assert_eq!((near[0], near[1]), (0.0, 0.0));
         assert_eq!(push(2.1 * h), Vector::<3>::zeros());
+    }
+
+    /// In a tank's corner every wall of it pushes, each with the force it gives on its own
+    /// at that distance; a point over the diagonal that splits a face into two triangles is
+    /// pushed once; beyond a convex vertex of a polyline, radially from the vertex.
+    #[test]
+    fn each_wall_of_a_corner_pushes_and_a_face_pushes_once() {
+        fn kos<const D: usize>(walls: &[WallSpec]) -> (Walls<D>, f64, f64)
+        where
+            Dim<D>: WallDim<D>,
+        {
+            let params = BoundaryParams {
+                method: BoundaryMethod::MonaghanKos,
+                ..params()
+            };
+            let (dp, h) = (0.02, 0.026);
+            let fluid = crate::test_fluid::<D>(dp, h, 10.0);
+            let c0 = fluid.c0;
+            (Walls::<D>::new(walls, &params, &fluid, 1.0).unwrap(), h, c0)
+        }
+        let tank = |d: usize| WallSpec::Tank {
+            min: vec![0.0; d],
+            max: vec![1.0; d],
+            open_top: false,
+        };
+        let (w3, h, c0) = kos::<3>(&[tank(3)]);
+        let one = monaghan_kos_acceleration(0.3 * h, h, c0);
+        let other = monaghan_kos_acceleration(0.5 * h, h, c0);
+        let corner = w3.monaghan_kos(&Vector::<3>::new(0.3 * h, 0.5 * h, 0.5));
+        assert!((corner - Vector::<3>::new(one, other, 0.0)).norm() <= 1e-12 * one);
+        let three = w3.monaghan_kos(&Vector::<3>::new(0.3 * h, 0.3 * h, 0.3 * h));
+        assert!((three - Vector::<3>::repeat(one)).norm() <= 1e-12 * one);
+        // The floor's quad is two triangles; (0.4, 0.4) lies on their shared diagonal.
+        let floor = w3.monaghan_kos(&Vector::<3>::new(0.4, 0.4, 0.3 * h));
+        assert!((floor - Vector::<3>::new(0.0, 0.0, one)).norm() <= 1e-12 * one);
+        let (w2, ..) = kos::<2>(&[tank(2)]);
+        let corner = w2.monaghan_kos(&Vector::<2>::new(1.0 - 0.5 * h, 0.3 * h));
+        assert!((corner - Vector::<2>::new(-other, one)).norm() <= 1e-12 * one);
+        // A step down: beyond its convex vertex (0.5, 0.5) the push points away from it.
+        let step = WallSpec::Polyline {
+            points: vec![[0.0, 0.5], [0.5, 0.5], [0.5, 0.0], [1.0, 0.0]],
+        };
+        let (w, ..) = kos::<2>(&[step]);
+        let r = 0.5 * h;
+        let p = Vector::<2>::new(0.5, 0.5) + Vector::<2>::new(1.0, 1.0) * (r / 2f64.sqrt());
+        let radial = w.monaghan_kos(&p);
+        let expected = (p - Vector::<2>::new(0.5, 0.5)) / r * monaghan_kos_acceleration(r, h, c0);
+        assert!(
+            (radial - expected).norm() <= 1e-9 * expected.norm(),
+            "{radial:?} {expected:?}"
+        );
     }
 
     #[test]

@@ -84,19 +84,45 @@ impl<const D: usize> Planes<D> {
     }
 }
 
-/// The push of one face: the distance `y` of `p` from the face's plane through `a` with
-/// unit normal `n`, and the normal towards `p`, when `p` lies within `max` of the plane, off
-/// it, and `inside` (of the face, given the foot of the perpendicular) holds; `None` else.
+/// A face's push: the distance `y` of `p` from the face's plane through `a` with unit normal
+/// `n`, the normal towards `p` and the plane's offset along it, when `p` lies within `max` of
+/// the plane, off it, and `inside` (of the face, given the foot of the perpendicular) holds;
+/// `None` else.
 fn face_push<const D: usize>(
     p: &Vector<D>,
     a: &Vector<D>,
     n: &Vector<D>,
     max: f64,
     inside: impl Fn(&Vector<D>) -> bool,
-) -> Option<(f64, Vector<D>)> {
+) -> Option<(f64, Vector<D>, f64)> {
     let s = (p - a).dot(n);
     let y = s.abs();
-    (y < max && y > 0.0 && inside(&(p - n * s))).then(|| (y, n * s.signum()))
+    let towards = n * s.signum();
+    (y < max && y > 0.0 && inside(&(p - n * s))).then(|| (y, towards, towards.dot(a)))
+}
+
+/// [`WallDim::for_each_push`] from the pushes of the faces near `p` ([`face_push`]): each
+/// plane's first, and if there is none, the push from the `nearest` point.
+fn push_once_per_plane<const D: usize>(
+    p: &Vector<D>,
+    faces: impl Iterator<Item = Option<(f64, Vector<D>, f64)>>,
+    nearest: impl FnOnce() -> Option<(f64, Vector<D>)>,
+    mut push: impl FnMut(f64, Vector<D>),
+) {
+    let mut planes = Planes::new();
+    let mut pushed = false;
+    for (y, n, offset) in faces.flatten() {
+        if planes.insert(n, offset) {
+            push(y, n);
+            pushed = true;
+        }
+    }
+    if !pushed
+        && let Some((y, foot)) = nearest()
+        && y > 0.0
+    {
+        push(y, (p - foot) / y);
+    }
 }
 
 /// The box `(lo, hi)` around `points`.
@@ -192,40 +218,28 @@ impl WallDim<2> for Dim<2> {
         shape: &Self::Shape,
         p: &Vector<2>,
         max: f64,
-        mut push: impl FnMut(f64, Vector<2>),
+        push: impl FnMut(f64, Vector<2>),
     ) {
         let v = |q: parry2d_f64::math::Vector| Vector::<2>::new(q.x, q.y);
         let reach = parry2d_f64::math::Vector::splat(max);
         let q = parry2d_f64::math::Vector::new(p[0], p[1]);
         let aabb = parry2d_f64::bounding_volume::Aabb::new(q - reach, q + reach);
-        let mut planes = Planes::new();
-        let mut pushed = false;
-        for i in shape.bvh().intersect_aabb(&aabb) {
+        let faces = shape.bvh().intersect_aabb(&aabb).map(|i| {
             let seg = shape.segment(i);
             let (a, b) = (v(seg.a), v(seg.b));
             let ab = b - a;
             let len2 = ab.norm_squared();
             if len2 == 0.0 {
-                continue;
+                return None;
             }
             let n = Vector::<2>::new(-ab[1], ab[0]) / len2.sqrt();
             let inside = |foot: &Vector<2>| {
                 let t = (foot - a).dot(&ab) / len2;
                 (-FACE_TOLERANCE..=1.0 + FACE_TOLERANCE).contains(&t)
             };
-            if let Some((y, n)) = face_push(p, &a, &n, max, inside)
-                && planes.insert(n, n.dot(&a))
-            {
-                push(y, n);
-                pushed = true;
-            }
-        }
-        if !pushed
-            && let Some((y, foot)) = Self::project_within(shape, p, max)
-            && y > 0.0
-        {
-            push(y, (p - foot) / y);
-        }
+            face_push(p, &a, &n, max, inside)
+        });
+        push_once_per_plane(p, faces, || Self::project_within(shape, p, max), push);
     }
 }
 
@@ -347,22 +361,20 @@ impl WallDim<3> for Dim<3> {
         shape: &Self::Shape,
         p: &Vector<3>,
         max: f64,
-        mut push: impl FnMut(f64, Vector<3>),
+        push: impl FnMut(f64, Vector<3>),
     ) {
         let v = |q: parry3d_f64::math::Vector| Vector::<3>::new(q.x, q.y, q.z);
         let reach = parry3d_f64::math::Vector::splat(max);
         let q = parry3d_f64::math::Vector::new(p[0], p[1], p[2]);
         let aabb = parry3d_f64::bounding_volume::Aabb::new(q - reach, q + reach);
-        let mut planes = Planes::new();
-        let mut pushed = false;
-        for i in shape.bvh().intersect_aabb(&aabb) {
+        let faces = shape.bvh().intersect_aabb(&aabb).map(|i| {
             let tri = shape.triangle(i);
             let (a, b, c) = (v(tri.a), v(tri.b), v(tri.c));
             let (ab, ac) = (b - a, c - a);
             let normal = ab.cross(&ac);
             let area2 = normal.norm();
             if area2 == 0.0 {
-                continue;
+                return None;
             }
             let n = normal / area2;
             // Barycentric coordinates of the foot, each within the tolerance of [0, 1].
@@ -375,19 +387,9 @@ impl WallDim<3> for Dim<3> {
                 let t = (d00 * d21 - d01 * d20) / det;
                 s >= -FACE_TOLERANCE && t >= -FACE_TOLERANCE && s + t <= 1.0 + FACE_TOLERANCE
             };
-            if let Some((y, n)) = face_push(p, &a, &n, max, inside)
-                && planes.insert(n, n.dot(&a))
-            {
-                push(y, n);
-                pushed = true;
-            }
-        }
-        if !pushed
-            && let Some((y, foot)) = Self::project_within(shape, p, max)
-            && y > 0.0
-        {
-            push(y, (p - foot) / y);
-        }
+            face_push(p, &a, &n, max, inside)
+        });
+        push_once_per_plane(p, faces, || Self::project_within(shape, p, max), push);
     }
 }
 

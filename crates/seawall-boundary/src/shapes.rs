@@ -101,8 +101,9 @@ fn face_push<const D: usize>(
     (y < max && y > 0.0 && inside(&(p - n * s))).then(|| (y, towards, towards.dot(a)))
 }
 
-/// [`WallDim::for_each_push`] from the pushes of the faces near `p` ([`face_push`]): each
-/// plane's first, and if there is none, the push from the `nearest` point.
+/// [`WallDim::for_each_push`] from the pushes of the faces whose boxes reach `p`'s
+/// ([`face_push`]): each plane's first, and if there is none, the push from the `nearest`
+/// point (not looked for when no face's box reaches `p`'s: then none is within reach).
 fn push_once_per_plane<const D: usize>(
     p: &Vector<D>,
     faces: impl Iterator<Item = Option<(f64, Vector<D>, f64)>>,
@@ -110,14 +111,18 @@ fn push_once_per_plane<const D: usize>(
     mut push: impl FnMut(f64, Vector<D>),
 ) {
     let mut planes = Planes::new();
-    let mut pushed = false;
-    for (y, n, offset) in faces.flatten() {
-        if planes.insert(n, offset) {
+    let (mut near, mut pushed) = (false, false);
+    for face in faces {
+        near = true;
+        if let Some((y, n, offset)) = face
+            && planes.insert(n, offset)
+        {
             push(y, n);
             pushed = true;
         }
     }
-    if !pushed
+    if near
+        && !pushed
         && let Some((y, foot)) = nearest()
         && y > 0.0
     {

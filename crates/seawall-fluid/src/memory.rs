@@ -23,9 +23,8 @@ pub const BASELINE_BYTES: usize = 8 << 20;
 /// (`8 D + 8`), nothing for the sort (its cell keys and order live in the storage of
 /// `P/rho^2`; the leapfrog gathers through the predicted arrays, the predictor-corrector
 /// through a new array per field, `8 D`), the predictor-corrector's saved positions (`8 D`);
-/// with a `relaxation`, the initial
-/// velocities it gives back at its end (`8 D`; the scene's positions and velocities are dropped
-/// once the particles are made). No copy of the last good state: a failed step is rewound
+/// with a `relaxation`, the initial velocities it gives back at its end (`8 D`; the scene's
+/// positions and velocities are dropped once the particles are made). No copy of the last good state: a failed step is rewound
 /// ([`crate::Simulation::rewind`]). A frame is streamed from the particles' arrays and adds
 /// nothing (but its ids, 8 bytes, when asked for). With a per-particle alpha (Balsara switch or
 /// variable alpha) the switch state and the pair alpha add 24; with variable alpha, alpha

@@ -46,13 +46,13 @@ checkpoint:
   every_minutes: 10.0    # write runs/<case>/checkpoint every 10 min of wall time (restart: --restart DIR)
 
 boundary:
-  # Monaghan & Kos (1999): a wall-normal force 0.01 c0^2 Gamma(y/h) / y from the distance
-  # y to the wall. In 3D the Monaghan & Kajtar (2009) particle force r/r^2 W summed over a
+  # Monaghan & Kos (1999): a wall-normal force B Gamma(y/h) / y from the distance y to the
+  # wall, with their B = 0.01 c0^2 (k: auto). In 3D the Monaghan & Kajtar (2009) particle force r/r^2 W summed over a
   # plane of boundary particles weakens as a particle nears the plane, and lets particles
   # through at the tank's corners; this force grows as 1/y and holds them.
   method: monaghan_kos
   spacing_ratio: 2.0        # boundary particles for display only with this method
-  k: auto                   # unused by monaghan_kos
+  k: auto                   # B = 0.01 c0^2 (Monaghan & Kos 1999)
 
 walls:
   - type: tank              # open-top box tank

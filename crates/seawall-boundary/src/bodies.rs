@@ -434,7 +434,8 @@ where
     pub sponge: Option<Sponge>,
     method: BodyForce,
     h: f64,
-    c0: f64,
+    /// The Monaghan & Kos force scale ([`BoundaryParams::kos_scale`]).
+    kos_scale: f64,
     /// The closest a body's surface comes to a wall \[m\]: `2h`, the range of the repulsion.
     gap: f64,
     k_over_beta: f64,
@@ -447,7 +448,7 @@ impl<const D: usize> Boundary<D>
 where
     Dim<D>: BodyDim<D>,
 {
-    /// The bodies of `specs` beside `walls`, in the fluid of `fluid` (its `dp`, `h`, `c0`,
+    /// The bodies of `specs` beside `walls`, in the fluid of `fluid` (its `dp`, `h`,
     /// gravity and `cfl`, for the bodies' time-step limit) of particle mass `fluid_mass`;
     /// boundary particles spaced `dp / beta` (the walls' spacing). With the Adami et al.
     /// walls a body is filled with wall particles as the walls are. An error names the body.
@@ -458,7 +459,7 @@ where
         fluid: &FluidParams<D>,
         fluid_mass: f64,
     ) -> Result<Self, String> {
-        let (dp, h, c0, gravity, cfl) = (fluid.dp, fluid.h, fluid.c0, &fluid.gravity, fluid.cfl);
+        let (dp, h, gravity, cfl) = (fluid.dp, fluid.h, &fluid.gravity, fluid.cfl);
         let ds = dp / params.spacing_ratio;
         let method = match params.method {
             BoundaryMethod::MonaghanKos => BodyForce::MonaghanKos,
@@ -513,7 +514,7 @@ where
             sponge: None,
             method,
             h,
-            c0,
+            kos_scale: params.kos_scale,
             gap: 2.0 * h,
             k_over_beta: params.k / params.spacing_ratio.powi(D as i32 - 1),
             cfl,
@@ -569,7 +570,7 @@ where
     /// The acceleration body `b` gives each fluid particle, into `self.scratch`.
     fn body_on_fluid(&mut self, b: usize, x: &[Vector<D>], mass: f64) {
         let body = &self.bodies[b];
-        let (h, c0, kb, method) = (self.h, self.c0, self.k_over_beta, self.method);
+        let (h, kos, kb, method) = (self.h, self.kos_scale, self.k_over_beta, self.method);
         let reach = body.radius + 2.0 * h;
         let com = drop::<D>(&body.rigid.state.com);
         let world = body.points();
@@ -609,7 +610,7 @@ where
                             let n_local = if inside { foot - local } else { local - foot } / y;
                             let n = body.rigid.state.rotation * lift(&n_local);
                             let y = if inside { 0.0 } else { y };
-                            *out = drop::<D>(&n) * monaghan_kos_acceleration(y, h, c0);
+                            *out = drop::<D>(&n) * monaghan_kos_acceleration(y, h, kos);
                         }
                     }
                 }
@@ -825,6 +826,8 @@ mod tests {
             method,
             spacing_ratio: 2.0,
             k: 2.0,
+            // Monaghan & Kos's 0.01 c0^2 for the tests' c0 = 20 m/s.
+            kos_scale: crate::repulsive::monaghan_kos_scale(20.0),
             stop_on_penetration: true,
             wall_viscosity: true,
         }

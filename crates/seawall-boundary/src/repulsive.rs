@@ -143,15 +143,21 @@ pub fn monaghan_kos_gamma(q: f64) -> f64 {
 }
 
 /// Monaghan & Kos (1999) boundary acceleration on a fluid particle at distance `y` from a
-/// wall: `0.01 c0^2 Gamma(y/h) / y`, along the wall normal. It is the force
+/// wall: `B Gamma(y/h) / y`, along the wall normal, with the force scale `B` [m^2/s^2]
+/// `0.01 c0^2` in their paper ([`monaghan_kos_scale`]). It is the force
 /// `m_k/(m_a + m_k) Gamma(q) P(x) 0.02 c^2 / y` of their boundary particles (tent weights
 /// `P` at spacing `dp` that sum to one along the wall) for equal masses, taken here with
 /// the exact distance from parry's point projection instead of a sum over particles. The
 /// distance is floored at `h/100`.
 #[inline(always)]
-pub fn monaghan_kos_acceleration(y: f64, h: f64, c0: f64) -> f64 {
+pub fn monaghan_kos_acceleration(y: f64, h: f64, scale: f64) -> f64 {
     let y = y.max(0.01 * h);
-    0.01 * c0 * c0 * monaghan_kos_gamma(y / h) / y
+    scale * monaghan_kos_gamma(y / h) / y
+}
+
+/// The force scale of Monaghan & Kos (1999), `B = 0.01 c0^2` for the sound speed `c0`.
+pub fn monaghan_kos_scale(c0: f64) -> f64 {
+    0.01 * c0 * c0
 }
 
 #[cfg(test)]

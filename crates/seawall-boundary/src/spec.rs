@@ -50,6 +50,10 @@ pub struct BoundaryParams {
     pub spacing_ratio: f64,
     /// Force scale `K` [m^2/s^2] (Monaghan & Kajtar).
     pub k: f64,
+    /// Force scale `B` [m^2/s^2] of the Monaghan & Kos walls and bodies (and of the
+    /// relaxation's repulsive gates): their acceleration is `B Gamma(y/h) / y`, with
+    /// `B = 0.01 c0^2` in Monaghan & Kos (1999) ([`crate::repulsive::monaghan_kos_acceleration`]).
+    pub kos_scale: f64,
     /// Whether a fluid particle beyond a wall or inside a body stops the run.
     pub stop_on_penetration: bool,
     /// With the Adami et al. walls: the artificial viscosity between fluid and wall

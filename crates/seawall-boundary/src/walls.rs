@@ -76,7 +76,8 @@ where
     /// The fluid's particle spacing.
     dp: f64,
     h: f64,
-    c0: f64,
+    /// The Monaghan & Kos force scale ([`BoundaryParams::kos_scale`]).
+    kos_scale: f64,
 }
 
 impl<const D: usize> Walls<D>
@@ -92,7 +93,7 @@ where
         fluid: &FluidParams<D>,
         mass: f64,
     ) -> Result<Self, String> {
-        let (dp, h, c0) = (fluid.dp, fluid.h, fluid.c0);
+        let (dp, h) = (fluid.dp, fluid.h);
         let lattice = match params.method {
             BoundaryMethod::Adami => Some(Lattice {
                 anchor: lattice_anchor::<D>(specs),
@@ -145,7 +146,7 @@ where
             method: params.method,
             dp,
             h,
-            c0,
+            kos_scale: params.kos_scale,
         })
     }
 
@@ -208,7 +209,7 @@ where
         let mut acc = Vector::<D>::zeros();
         for shape in &self.shapes {
             <Dim<D> as WallDim<D>>::for_each_push(shape, p, range, |y, n| {
-                acc += n * monaghan_kos_acceleration(y, self.h, self.c0);
+                acc += n * monaghan_kos_acceleration(y, self.h, self.kos_scale);
             });
         }
         acc
@@ -387,6 +388,8 @@ mod tests {
             method: BoundaryMethod::MonaghanKajtar,
             spacing_ratio: 2.0,
             k: 1.0,
+            // Monaghan & Kos's 0.01 c0^2 for the tests' c0 = 10 m/s.
+            kos_scale: crate::repulsive::monaghan_kos_scale(10.0),
             stop_on_penetration: true,
             wall_viscosity: true,
         }
@@ -533,10 +536,7 @@ mod tests {
         };
         let params = BoundaryParams {
             method: BoundaryMethod::MonaghanKos,
-            spacing_ratio: 2.0,
-            k: 1.0,
-            stop_on_penetration: true,
-            wall_viscosity: true,
+            ..params()
         };
         let (dp, h) = (0.02, 0.026);
         let mut w =
@@ -577,8 +577,8 @@ mod tests {
             };
             let (dp, h) = (0.02, 0.026);
             let fluid = crate::test_fluid::<D>(dp, h, 10.0);
-            let c0 = fluid.c0;
-            (Walls::<D>::new(walls, &params, &fluid, 1.0).unwrap(), h, c0)
+            let walls = Walls::<D>::new(walls, &params, &fluid, 1.0).unwrap();
+            (walls, h, params.kos_scale)
         }
         let tank = |d: usize| WallSpec::Tank {
             min: vec![0.0; d],

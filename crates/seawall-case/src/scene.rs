@@ -1,7 +1,8 @@
 //! Building a [`Scene`]: the particle fill and the values that depend on it. Geometry and
 //! bookkeeping only, no physics.
 
-use seawall_boundary::{BodySpec, BoundaryParams, Sponge, WallSpec};
+use seawall_boundary::repulsive::monaghan_kos_scale;
+use seawall_boundary::{BodySpec, BoundaryMethod, BoundaryParams, Sponge, WallSpec};
 use seawall_fluid::FluidParams;
 
 use crate::defaults;
@@ -328,8 +329,22 @@ pub(crate) fn build<const D: usize>(
             c0
         }
     };
+    // `boundary.k` is the force scale of the case's repulsive walls: Monaghan & Kajtar's K,
+    // or the Monaghan & Kos force's scale (their 0.01 c0^2 when auto).
+    let kos = s.boundary_method == BoundaryMethod::MonaghanKos;
+    let kos_scale = match s.k {
+        Some(k) if kos => k,
+        _ => monaghan_kos_scale(c0),
+    };
     let k = match s.k {
         Some(k) => k,
+        None if kos => {
+            defaults_applied.push((
+                "boundary.k".into(),
+                format!("{kos_scale} (auto: 0.01 c0^2, Monaghan & Kos 1999)"),
+            ));
+            defaults::boundary_k(g_abs, depth, c0)
+        }
         None => {
             let k = defaults::boundary_k(g_abs, depth, c0);
             let rule = if g_abs > 0.0 {
@@ -402,6 +417,7 @@ pub(crate) fn build<const D: usize>(
             method: s.boundary_method,
             spacing_ratio: s.spacing_ratio,
             k,
+            kos_scale,
             stop_on_penetration: s.stop_on_penetration,
             wall_viscosity: s.wall_viscosity,
         },

@@ -298,7 +298,8 @@ pub struct BoundarySpec {
     pub method: Option<BoundaryMethod>,
     /// Fluid spacing over boundary-particle spacing.
     pub spacing_ratio: Option<f64>,
-    /// Force scale `K` \[m^2/s^2\], or `auto`.
+    /// Force scale \[m^2/s^2\] of the repulsive walls, or `auto`: `K` of the Monaghan &
+    /// Kajtar walls, `B` of the Monaghan & Kos force `B Gamma(y/h) / y`.
     pub k: Option<BoundaryK>,
     /// With `adami` walls: the artificial viscosity between fluid and wall particles.
     pub wall_viscosity: Option<bool>,
@@ -319,7 +320,8 @@ pub enum BoundaryMethod {
 /// `boundary.k:` a number or `auto`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum BoundaryK {
-    /// Chosen from gravity and depth, see [`crate::defaults::boundary_k`].
+    /// Chosen from gravity and depth ([`crate::defaults::boundary_k`]), or with the Monaghan
+    /// & Kos walls their `0.01 c0^2`.
     Auto,
     /// This value \[m^2/s^2\].
     Value(f64),

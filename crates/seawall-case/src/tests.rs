@@ -225,6 +225,28 @@ fn defaults_fill_every_optional_field() {
     assert_eq!(s3.positions.len(), 1000);
 }
 
+/// `boundary.k` is the force scale of the case's repulsive walls: with Monaghan & Kos walls
+/// their 0.01 c0^2 when auto (recorded as such), the given value otherwise; the Monaghan &
+/// Kajtar walls leave the Monaghan & Kos scale (of the relaxation's gates) at 0.01 c0^2.
+#[test]
+fn boundary_k_scales_the_monaghan_kos_force() {
+    let build = |sets: &[&str]| {
+        parse_str(DAM_3D, "cases/dam_break_3d.yaml", &ov(sets))
+            .unwrap()
+            .build::<3>()
+            .unwrap()
+    };
+    let s = build(&[]);
+    let c0 = s.params.c0;
+    assert_eq!(s.boundary.kos_scale, 0.01 * c0 * c0);
+    let recorded = default_of(&s.defaults_applied, "boundary.k").unwrap();
+    assert!(recorded.contains("0.01 c0^2, Monaghan & Kos"), "{recorded}");
+    let s = build(&["boundary.k=19.6"]);
+    assert_eq!(s.boundary.kos_scale, 19.6);
+    let s = build(&["boundary.method=monaghan_kajtar", "boundary.k=19.6"]);
+    assert_eq!((s.boundary.k, s.boundary.kos_scale), (19.6, 0.01 * c0 * c0));
+}
+
 #[test]
 fn c0_given_and_zero_gravity() {
     let text = format!("{MINI}fluid: {{ c0: 30 }}\ngravity: [0, 0]\n");

@@ -1,13 +1,15 @@
-//! `seawall validate box_drop_2d`: a heavy box slides down the end wall of a tank into still
-//! water and makes a wave. No measurement of the experiment (Monaghan & Kos 2000) was
-//! found, so this reports the box's penetration and the wave at two gauges (with the
-//! volume bound of a single solitary wave, `validation/box_drop_2d/README.md`, for scale)
-//! and checks only that the box reaches the bed, no fluid leaves the tank and a wave passes
-//! both gauges.
+//! `seawall validate box_drop_2d` and `box_drop_3d`: a heavy box slides down the end wall of
+//! a tank (in 3D a narrow one) into still water and makes a wave. No measurement of the
+//! experiment (Monaghan & Kos 2000) was found, so this reports the box's penetration and the
+//! wave at two gauges (with the volume bound of a single solitary wave,
+//! `validation/box_drop_2d/README.md`, for scale) and checks only that the box reaches the
+//! bed, no fluid leaves the tank and a wave passes both gauges.
 
 use std::path::Path;
 
 use serde_json::json;
+
+use seawall_boundary::{BodyDim, Dim};
 
 use crate::validation::chart::surge_chart;
 use crate::validation::reference::read_csv;
@@ -20,13 +22,23 @@ pub const CASE: &str = include_str!("../../../validation/box_drop_2d/box_drop_2d
 /// are read relative to it).
 pub const FILE: &str = "validation/box_drop_2d/box_drop_2d.yaml";
 
+/// The 3D case (the box in a tank 0.4 m wide), embedded.
+pub const CASE_3D: &str = include_str!("../../../validation/box_drop_3d/box_drop_3d.yaml");
+
+/// The 3D case file's path in the repository.
+pub const FILE_3D: &str = "validation/box_drop_3d/box_drop_3d.yaml";
+
+/// The 3D tank's width [m].
+const WIDTH_3D: f64 = 0.4;
+
 /// Still-water depth, box size along the tank and height [m].
 const DEPTH: f64 = 0.2;
 const BOX: f64 = 0.3;
 /// The case's free-surface gauges [m from the end wall].
 const GAUGES: [f64; 2] = [1.0, 2.0];
-/// The quick (CI) resolution [m].
+/// The quick (CI) resolution [m], 2D and 3D.
 const QUICK_DP: f64 = 0.01;
+const QUICK_DP_3D: f64 = 0.04;
 
 /// The first crest of `eta(t)`: the highest point of the first rise above 5 % of the depth,
 /// which ends where the elevation falls back below half of that height (later crests, the
@@ -43,7 +55,7 @@ fn first_crest(eta: &[(f64, f64)]) -> (f64, f64) {
     crest
 }
 
-/// Run the validation into `out`; returns whether the box reaches the bed, no particle
+/// Run the 2D validation into `out`; returns whether the box reaches the bed, no particle
 /// leaves the tank and a crest passes both gauges.
 pub fn validate(
     out: &Path,
@@ -60,7 +72,44 @@ pub fn validate(
         ));
     }
     sets.extend(overrides.iter().cloned());
-    let (scene, report) = run_case::<2>(CASE, FILE, &sets, out, quiet, &mut |_| {})?;
+    validate_case::<2>(("box_drop_2d", CASE, FILE), out, &sets, quiet)
+}
+
+/// Run the 3D validation into `out`, as [`validate`]; `--quick` at `dp = D/5` (the box
+/// resized to keep its gaps of `dp/2` to the end and side walls).
+pub fn validate_3d(
+    out: &Path,
+    quick: bool,
+    overrides: &[String],
+    quiet: bool,
+) -> Result<bool, String> {
+    let mut sets = Vec::new();
+    if quick {
+        let dp = QUICK_DP_3D;
+        sets.push(format!("resolution.dp={dp}"));
+        sets.push(format!("bodies[0].size=[{BOX},{},{BOX}]", WIDTH_3D - dp));
+        sets.push(format!(
+            "bodies[0].position=[{},{},0.45]",
+            0.5 * BOX + 0.5 * dp,
+            0.5 * WIDTH_3D
+        ));
+    }
+    sets.extend(overrides.iter().cloned());
+    validate_case::<3>(("box_drop_3d", CASE_3D, FILE_3D), out, &sets, quiet)
+}
+
+/// The validation of the case `(name, text, file)` in `D` dimensions with the overrides
+/// `sets`.
+fn validate_case<const D: usize>(
+    (name, case, file): (&str, &str, &str),
+    out: &Path,
+    sets: &[String],
+    quiet: bool,
+) -> Result<bool, String>
+where
+    Dim<D>: BodyDim<D>,
+{
+    let (scene, report) = run_case::<D>(case, file, sets, out, quiet, &mut |_| {})?;
     let dp = scene.params.dp;
     // The case's gauges read the surface elevation z; eta is its rise above the still water.
     let eta: Vec<Vec<(f64, f64)>> = ["eta_1m", "eta_2m"]
@@ -70,7 +119,11 @@ pub fn validate(
 
     let body = read_csv(&out.join("bodies").join("box.csv"))?;
     let t = body.column("time_s").ok_or("box.csv: no time_s column")?;
-    let y = body.column("com_y_m").ok_or("box.csv: no com_y_m column")?;
+    // The vertical axis: y in 2D, z in 3D.
+    let vertical = ["com_y_m", "com_z_m"][D - 2];
+    let y = body
+        .column(vertical)
+        .ok_or_else(|| format!("box.csv: no {vertical} column"))?;
     let penetration: Vec<(f64, f64)> = t
         .iter()
         .zip(y)
@@ -87,7 +140,7 @@ pub fn validate(
     let crests: Vec<(f64, f64)> = eta.iter().map(|s| first_crest(s)).collect();
     // The crest's speed between the gauges against the solitary-wave celerity
     // sqrt(g (D + A)) for the mean crest height (Boussinesq / Rayleigh).
-    let g = scene.params.gravity[1].abs();
+    let g = scene.params.gravity[D - 1].abs();
     let celerity = (GAUGES[1] - GAUGES[0]) / (crests[1].0 - crests[0].0);
     let solitary = (g * (DEPTH + 0.5 * (crests[0].1 + crests[1].1))).sqrt();
     let passed =
@@ -118,7 +171,7 @@ pub fn validate(
         "eta [m]",
     )?;
     let metrics = json!({
-        "case": "box_drop_2d",
+        "case": name,
         "metric": "no measurement found: the box reaches the bed, no particle leaves the tank, a crest passes both gauges; crest heights reported beside the single-solitary-wave volume bound 3 b^2/(16 D)",
         "time_at_bed_s": at_bed,
         "crest_height_m": crests.iter().map(|c| c.1).collect::<Vec<_>>(),
@@ -131,13 +184,7 @@ pub fn validate(
         "passed": passed,
         "dp_m": dp,
     });
-    write_metrics(
-        out,
-        "box_drop_2d",
-        &format!("dp = {dp} m"),
-        metrics,
-        &report,
-    )?;
+    write_metrics(out, name, &format!("dp = {dp} m"), metrics, &report)?;
     println!(
         "  box at the bed at {}; {} particles crossed a wall or entered a body; first crests A/D = {:.3} at \
          {:.2} s (x = 1 m), {:.3} at {:.2} s (x = 2 m); single solitary wave bound {:.3}: {}",

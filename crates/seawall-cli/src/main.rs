@@ -87,8 +87,8 @@ enum Command {
         h_factor: f64,
     },
     /// Run a validation case and compare with experiment (`dam_break_2d`, `wedge_entry_2d`,
-    /// `floating_box_2d`, `box_drop_2d`, `box_impact_3d`, `lobovsky_2d`, `solitary_runup`,
-    /// `spheric2`), or push every method to where it breaks (`stability`).
+    /// `floating_box_2d`, `box_drop_2d`, `box_drop_3d`, `box_impact_3d`, `lobovsky_2d`,
+    /// `solitary_runup`, `spheric2`), or push every method to where it breaks (`stability`).
     Validate {
         /// The validation case.
         name: String,
@@ -278,6 +278,7 @@ fn command(command: Command) -> ExitCode {
                 "wedge_entry_2d" => wedge_entry::validate(&out, quick, &set, quiet),
                 "floating_box_2d" => floating_box::validate(&out, quick, &set, quiet),
                 "box_drop_2d" => box_drop::validate(&out, quick, &set, quiet),
+                "box_drop_3d" => box_drop::validate_3d(&out, quick, &set, quiet),
                 "box_impact_3d" => box_impact::validate(&out, quick, &set, quiet),
                 "lobovsky_2d" => lobovsky::validate(&out, quick, &set, quiet),
                 "solitary_runup" => solitary_runup::validate(&out, quick, &set, quiet),

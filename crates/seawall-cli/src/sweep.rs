@@ -39,7 +39,7 @@ pub struct Validation {
 }
 
 /// Every validation case, in the order `seawall validate` lists them.
-pub const VALIDATIONS: [Validation; 8] = [
+pub const VALIDATIONS: [Validation; 9] = [
     Validation {
         name: "dam_break_2d",
         case: dam_break::CASE,
@@ -66,6 +66,15 @@ pub const VALIDATIONS: [Validation; 8] = [
             "|crest speed between the gauges over sqrt(g (D + A)) - 1| (crest_celerity_m_per_s, \
              solitary_celerity_m_per_s): no measurement exists, the solitary celerity is the \
              analytic reference",
+        ),
+    },
+    Validation {
+        name: "box_drop_3d",
+        case: box_drop::CASE_3D,
+        file: box_drop::FILE_3D,
+        error: Some(
+            "|crest speed between the gauges over sqrt(g (D + A)) - 1| (crest_celerity_m_per_s, \
+             solitary_celerity_m_per_s), as box_drop_2d",
         ),
     },
     Validation {
@@ -294,7 +303,7 @@ pub fn primary_error(case: &str, metrics: &Value) -> Option<f64> {
         "wedge_entry_2d" | "floating_box_2d" => metrics["error"].as_f64(),
         "lobovsky_2d" => metrics["plateau_error"].as_f64(),
         "box_impact_3d" => metrics["peak_error"].as_f64(),
-        "box_drop_2d" => metrics["crest_celerity_m_per_s"]
+        "box_drop_2d" | "box_drop_3d" => metrics["crest_celerity_m_per_s"]
             .as_f64()
             .zip(metrics["solitary_celerity_m_per_s"].as_f64())
             .map(|(c, s)| c / s - 1.0),

@@ -179,6 +179,11 @@ where
              walls on the fluid's lattice, inside each body on its own (whole cells of about \
              dp across its bounding box)"
         );
+    } else if scene.boundary.method == seawall_boundary::BoundaryMethod::MonaghanKos {
+        println!(
+            "boundary: Monaghan & Kos (1999) wall force B Gamma(y/h) / y, B = {:.4} m^2/s^2",
+            scene.boundary.kos_scale
+        );
     } else {
         println!(
             "boundary: {:?}, K = {:.4} m^2/s^2, spacing ratio {}",

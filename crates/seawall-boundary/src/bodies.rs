@@ -972,6 +972,53 @@ mod tests {
         }
     }
 
+    /// A box sliding down the end wall (x and rotation locked, dp/2 off the wall, inside the
+    /// contact's gap of 2h) lands on the floor and is held there at the gap, as the box drop
+    /// cases' boxes should be.
+    #[test]
+    fn a_box_sliding_down_a_wall_lands_at_the_gap_above_the_floor() {
+        let tank = crate::WallSpec::Tank {
+            min: vec![0.0, 0.0],
+            max: vec![1.0, 1.0],
+            open_top: true,
+        };
+        let spec = BodySpec {
+            name: "box".into(),
+            shape: BodyShape::Cuboid {
+                half_extents: vec![0.05, 0.05],
+            },
+            position: vec![0.05 + 0.5 * DP, 0.3],
+            rotation: vec![0.0],
+            mass: BodyMass::Density(2000.0),
+            velocity: vec![0.0, 0.0],
+            angular_velocity: vec![0.0],
+            motion: BodyMotion::Free {
+                locked_translation: vec![true, false],
+                locked_rotation: vec![true],
+            },
+        };
+        let mut b = boundary(
+            std::slice::from_ref(&tank),
+            &[spec],
+            BoundaryMethod::MonaghanKajtar,
+            [0.0, -9.81],
+        )
+        .unwrap();
+        let mut sim = Simulation::new(
+            params([0.0, -9.81]),
+            Particles::new(vec![], vec![], 1000.0, 0.1),
+        );
+        while sim.time < 0.5 {
+            sim.step(&mut b).expect("stable");
+        }
+        let bottom = b.bodies[0].rigid.state.com.y - 0.05;
+        let gap = 2.0 * 1.3 * DP;
+        assert!(
+            (bottom - gap).abs() < 1e-6 * gap,
+            "the box's bottom at {bottom} m, the gap {gap} m"
+        );
+    }
+
     #[test]
     fn a_fixed_body_records_the_fluid_force_but_does_not_move() {
         let spec = square("pillar", [0.1, 0.26], [0.0, 0.0], BodyMotion::Fixed);

@@ -973,8 +973,10 @@ mod tests {
     }
 
     /// A box sliding down the end wall (x and rotation locked, dp/2 off the wall, inside the
-    /// contact's gap of 2h) lands on the floor and is held there at the gap, as the box drop
-    /// cases' boxes should be.
+    /// contact's gap of 2h) lands on the floor without passing through it and ends at the gap.
+    /// On the way it comes within 0.0053 m of the floor, inside the 0.026 m gap: the
+    /// constraint moves a body off the wall nearest its deepest point, here the end wall it is
+    /// locked against, until the floor is nearer (`validation/box_drop_3d/README.md`).
     #[test]
     fn a_box_sliding_down_a_wall_lands_at_the_gap_above_the_floor() {
         let tank = crate::WallSpec::Tank {
@@ -1008,14 +1010,16 @@ mod tests {
             params([0.0, -9.81]),
             Particles::new(vec![], vec![], 1000.0, 0.1),
         );
+        let mut lowest = f64::INFINITY;
         while sim.time < 0.5 {
             sim.step(&mut b).expect("stable");
+            lowest = lowest.min(b.bodies[0].rigid.state.com.y - 0.05);
         }
         let bottom = b.bodies[0].rigid.state.com.y - 0.05;
         let gap = 2.0 * 1.3 * DP;
         assert!(
-            (bottom - gap).abs() < 1e-6 * gap,
-            "the box's bottom at {bottom} m, the gap {gap} m"
+            lowest > 0.0 && (bottom - gap).abs() < 1e-6 * gap,
+            "the box's bottom at {bottom} m ({lowest} m at its lowest), the gap {gap} m"
         );
     }
 

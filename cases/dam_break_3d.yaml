@@ -47,9 +47,10 @@ checkpoint:
 
 boundary:
   # Monaghan & Kos (1999): a wall-normal force B Gamma(y/h) / y from the distance y to the
-  # wall, with their B = 0.01 c0^2 (k: auto). In 3D the Monaghan & Kajtar (2009) particle force r/r^2 W summed over a
-  # plane of boundary particles weakens as a particle nears the plane, and lets particles
-  # through at the tank's corners; this force grows as 1/y and holds them.
+  # wall, with their B = 0.01 c0^2 (k: auto). In 3D the Monaghan & Kajtar (2009) particle
+  # force r/r^2 W summed over a plane of boundary particles weakens as a particle nears the
+  # plane, and lets particles through at the tank's corners; this force grows as 1/y and
+  # holds them.
   method: monaghan_kos
   spacing_ratio: 2.0        # boundary particles for display only with this method
   k: auto                   # B = 0.01 c0^2 (Monaghan & Kos 1999)

@@ -1,8 +1,8 @@
 # The box drop of validation/box_drop_2d in 3D: a narrow tank 0.4 m wide, the box spanning
 # it but for dp/2 on each side (its translation across the tank is locked, so it may touch the
 # side and end walls),
-# at a coarse resolution (dp = D/10). `seawall validate box_drop_3d` compares the penetration and the
-# wave at x = 1 m and 2 m with the 2D case (see README.md).
+# at a coarse resolution (dp = D/10). `seawall validate box_drop_3d` compares the penetration
+# and the wave at x = 1 m and 2 m with the 2D case (see README.md).
 version: 1
 name: box_drop_3d
 description: "Box (0.3 x 0.38 x 0.3 m, 2000 kg/m^3) dropped from 0.1 m above water 0.2 m deep in a 0.4 m wide tank"
@@ -53,9 +53,10 @@ checkpoint:
 boundary:
   method: monaghan_kos      # wall-normal force from parry's projection (the 3D default: see cases/dam_break_3d.yaml)
   spacing_ratio: 2.0
-  k: 19.6                   # the force scale B of B Gamma(y/h)/y: c0 V_impact (14.0 x 1.4 m^2/s^2), as K in
-                            # box_drop_2d, so that the walls hold the impact pressure rho c0 V; Monaghan &
-                            # Kos's 0.01 c0^2 (auto, 1.96) = g D lets water under the plunging box through the floor
+  k: 19.6                   # the force scale B of B Gamma(y/h)/y: c0 V_impact (14.0 x 1.4
+                            # m^2/s^2), as K in box_drop_2d, so that the walls hold the impact
+                            # pressure rho c0 V; Monaghan & Kos's 0.01 c0^2 (auto, 1.96) = g D
+                            # lets water under the plunging box through the floor
 
 walls:
   - type: tank              # 3 m long, 0.4 m wide, 0.6 m high, open top

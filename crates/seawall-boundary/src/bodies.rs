@@ -937,26 +937,24 @@ mod tests {
         }
     }
 
-    #[test]
-    fn a_box_thrown_at_the_floor_does_not_pass_through_it() {
+    /// The body of `spec` in an open 1 m tank under gravity with Monaghan & Kajtar walls, and
+    /// a simulation without fluid to step it.
+    fn in_empty_tank(spec: BodySpec) -> (Boundary<2>, Simulation<2>) {
         let tank = crate::WallSpec::Tank {
             min: vec![0.0, 0.0],
             max: vec![1.0, 1.0],
             open_top: true,
         };
+        let g = [0.0, -9.81];
+        let b = boundary(&[tank], &[spec], BoundaryMethod::MonaghanKajtar, g).unwrap();
+        let sim = Simulation::new(params(g), Particles::new(vec![], vec![], 1000.0, 0.1));
+        (b, sim)
+    }
+
+    #[test]
+    fn a_box_thrown_at_the_floor_does_not_pass_through_it() {
         for speed in [2.0, 10.0] {
-            let spec = square("box", [0.5, 0.3], [1.0, -speed], free());
-            let mut b = boundary(
-                std::slice::from_ref(&tank),
-                &[spec],
-                BoundaryMethod::MonaghanKajtar,
-                [0.0, -9.81],
-            )
-            .unwrap();
-            let mut sim = Simulation::new(
-                params([0.0, -9.81]),
-                Particles::new(vec![], vec![], 1000.0, 0.1),
-            );
+            let (mut b, mut sim) = in_empty_tank(square("box", [0.5, 0.3], [1.0, -speed], free()));
             let mut lowest = f64::INFINITY;
             while sim.time < 0.5 {
                 sim.step(&mut b).expect("stable");
@@ -976,14 +974,10 @@ mod tests {
     /// contact's gap of 2h) lands on the floor without passing through it and ends at the gap.
     /// On the way it comes within 0.0053 m of the floor, inside the 0.026 m gap: the
     /// constraint moves a body off the wall nearest its deepest point, here the end wall it is
-    /// locked against, until the floor is nearer (`validation/box_drop_3d/README.md`).
+    /// locked against, until the floor is nearer (`validation/box_drop_3d/README.md`; the
+    /// lowest point is printed with `--nocapture`).
     #[test]
     fn a_box_sliding_down_a_wall_lands_at_the_gap_above_the_floor() {
-        let tank = crate::WallSpec::Tank {
-            min: vec![0.0, 0.0],
-            max: vec![1.0, 1.0],
-            open_top: true,
-        };
         let spec = BodySpec {
             name: "box".into(),
             shape: BodyShape::Cuboid {
@@ -999,17 +993,7 @@ mod tests {
                 locked_rotation: vec![true],
             },
         };
-        let mut b = boundary(
-            std::slice::from_ref(&tank),
-            &[spec],
-            BoundaryMethod::MonaghanKajtar,
-            [0.0, -9.81],
-        )
-        .unwrap();
-        let mut sim = Simulation::new(
-            params([0.0, -9.81]),
-            Particles::new(vec![], vec![], 1000.0, 0.1),
-        );
+        let (mut b, mut sim) = in_empty_tank(spec);
         let mut lowest = f64::INFINITY;
         while sim.time < 0.5 {
             sim.step(&mut b).expect("stable");
@@ -1017,6 +1001,7 @@ mod tests {
         }
         let bottom = b.bodies[0].rigid.state.com.y - 0.05;
         let gap = 2.0 * 1.3 * DP;
+        eprintln!("box bottom at its lowest {lowest} m, at the end {bottom} m; the gap {gap} m");
         assert!(
             lowest > 0.0 && (bottom - gap).abs() < 1e-6 * gap,
             "the box's bottom at {bottom} m ({lowest} m at its lowest), the gap {gap} m"

@@ -585,9 +585,9 @@ mod tests {
             max: vec![1.0; d],
             open_top: false,
         };
-        let (w3, h, c0) = kos::<3>(&[tank(3)]);
-        let one = monaghan_kos_acceleration(0.3 * h, h, c0);
-        let other = monaghan_kos_acceleration(0.5 * h, h, c0);
+        let (w3, h, scale) = kos::<3>(&[tank(3)]);
+        let one = monaghan_kos_acceleration(0.3 * h, h, scale);
+        let other = monaghan_kos_acceleration(0.5 * h, h, scale);
         let corner = w3.monaghan_kos(&Vector::<3>::new(0.3 * h, 0.5 * h, 0.5));
         assert!((corner - Vector::<3>::new(one, other, 0.0)).norm() <= 1e-12 * one);
         let three = w3.monaghan_kos(&Vector::<3>::new(0.3 * h, 0.3 * h, 0.3 * h));
@@ -606,7 +606,8 @@ mod tests {
         let r = 0.5 * h;
         let p = Vector::<2>::new(0.5, 0.5) + Vector::<2>::new(1.0, 1.0) * (r / 2f64.sqrt());
         let radial = w.monaghan_kos(&p);
-        let expected = (p - Vector::<2>::new(0.5, 0.5)) / r * monaghan_kos_acceleration(r, h, c0);
+        let expected =
+            (p - Vector::<2>::new(0.5, 0.5)) / r * monaghan_kos_acceleration(r, h, scale);
         assert!(
             (radial - expected).norm() <= 1e-9 * expected.norm(),
             "{radial:?} {expected:?}"

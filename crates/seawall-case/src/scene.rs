@@ -336,26 +336,18 @@ pub(crate) fn build<const D: usize>(
         Some(k) if kos => k,
         _ => monaghan_kos_scale(c0),
     };
-    let k = match s.k {
-        Some(k) => k,
-        None if kos => {
-            defaults_applied.push((
-                "boundary.k".into(),
-                format!("{kos_scale} (auto: 0.01 c0^2, Monaghan & Kos 1999)"),
-            ));
-            defaults::boundary_k(g_abs, depth, c0)
-        }
-        None => {
-            let k = defaults::boundary_k(g_abs, depth, c0);
-            let rule = if g_abs > 0.0 {
-                "|g| * depth"
-            } else {
-                "c0^2 / 100"
-            };
-            defaults_applied.push(("boundary.k".into(), format!("{k} (auto: {rule})")));
-            k
-        }
-    };
+    let k =
+        s.k.unwrap_or_else(|| defaults::boundary_k(g_abs, depth, c0));
+    if s.k.is_none() {
+        let recorded = if kos {
+            format!("{kos_scale} (auto: 0.01 c0^2, Monaghan & Kos 1999)")
+        } else if g_abs > 0.0 {
+            format!("{k} (auto: |g| * depth)")
+        } else {
+            format!("{k} (auto: c0^2 / 100)")
+        };
+        defaults_applied.push(("boundary.k".into(), recorded));
+    }
     let relaxation = s.relaxation.as_ref().map(|r| {
         let duration = r.duration.unwrap_or_else(|| {
             let t = defaults::relaxation_duration(depth, c0);

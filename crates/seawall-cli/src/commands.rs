@@ -65,14 +65,12 @@ where
             println!("wrote {}", opts.out.display());
             ExitCode::SUCCESS
         }
-        Err(e @ RunError::Interrupted { checkpoint, .. }) => {
+        Err(e @ RunError::Interrupted { .. }) => {
             eprintln!("{e}");
-            if checkpoint {
-                eprintln!(
-                    "continue with: seawall run CASE --restart {}",
-                    opts.out.display()
-                );
-            }
+            eprintln!(
+                "continue with: seawall run CASE --restart {}",
+                opts.out.display()
+            );
             ExitCode::from(130)
         }
         Err(RunError::Diverged(e)) => {

@@ -32,10 +32,14 @@ pub struct Progress {
     pub wall_seconds: f64,
     /// Wall time of output so far [s].
     pub output_seconds: f64,
-    /// Steps of the relaxation before t = 0.
+    /// Steps of the relaxation before t = 0 (so far, while `relaxing`).
     pub relaxation_steps: u64,
-    /// Wall time of the relaxation [s].
+    /// Wall time of the relaxation [s] (so far, while `relaxing`).
     pub relaxation_seconds: f64,
+    /// Written during the relaxation: the state is the settling fluid's, its clock the
+    /// relaxation's, and nothing has been written for t >= 0 yet.
+    #[serde(default)]
+    pub relaxing: bool,
     /// The bodies' state and last forces.
     #[serde(default)]
     pub bodies: Vec<crate::body_output::SavedBody>,

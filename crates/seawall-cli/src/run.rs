@@ -7,7 +7,7 @@ use std::time::Instant;
 
 use indicatif::{ProgressBar, ProgressStyle};
 use seawall_boundary::{BodyDim, Boundary, BoundaryMethod, BoundaryParams, Dim, WallSpec, Walls};
-use seawall_case::{Relaxation, Scene};
+use seawall_case::{CheckpointPolicy, Relaxation, Scene};
 use seawall_fluid::{Particles, PhaseTimes, Simulation, StepError, Vector, checkpoint};
 use serde_json::json;
 
@@ -76,13 +76,12 @@ pub enum RunError {
     Diverged(StepError),
     /// A step of the relaxation before t = 0 failed a check.
     Relaxation(StepError),
-    /// Stopped by Ctrl-C or SIGTERM; a checkpoint of this step was written (none when
-    /// stopped during the relaxation before t = 0).
+    /// Stopped by Ctrl-C or SIGTERM; a checkpoint of this step was written.
     Interrupted {
-        /// The last step taken.
+        /// The last step taken (of the relaxation, when `relaxation`).
         step: u64,
-        /// Whether a checkpoint was written.
-        checkpoint: bool,
+        /// Stopped during the relaxation before t = 0.
+        relaxation: bool,
     },
 }
 
@@ -95,17 +94,18 @@ impl std::fmt::Display for RunError {
             RunError::Relaxation(e) => write!(f, "relaxation before t = 0 diverged at {e}"),
             RunError::Interrupted {
                 step,
-                checkpoint: true,
+                relaxation: false,
             } => {
                 write!(f, "interrupted after step {step}; a checkpoint was written")
             }
             RunError::Interrupted {
                 step,
-                checkpoint: false,
+                relaxation: true,
             } => {
                 write!(
                     f,
-                    "interrupted during the relaxation (step {step}); no checkpoint"
+                    "interrupted during the relaxation before t = 0, after its step {step}; a \
+                     checkpoint was written"
                 )
             }
         }
@@ -245,24 +245,35 @@ where
 }
 
 /// The damped settling phase before t = 0 (see [`Relaxation`]): step with the walls and
-/// the gates, multiplying velocities by `exp(-dt / damping_time)` after each step, for
-/// `duration`; then give every particle its initial velocity back and restart the clock.
-/// Returns the number of steps taken.
+/// the gates, multiplying velocities by `exp(-dt / damping_time)` after each step, until
+/// `sim`'s clock reaches `duration` (from 0, or from a checkpoint of the relaxation); then
+/// give every particle its initial velocity back and restart the clock. `save` writes a
+/// checkpoint: when `policy` says one is due, and at Ctrl-C (which then stops it with
+/// [`RunError::Interrupted`]). Returns the number of steps taken in all.
 fn relax<const D: usize>(
     (r, mut boundary): (&Relaxation, Boundary<D>),
     velocities: &[[f64; D]],
     sim: &mut Simulation<D>,
+    policy: &CheckpointPolicy,
+    save: &mut dyn FnMut(&Simulation<D>, &Boundary<D>) -> Result<(), RunError>,
 ) -> Result<u64, RunError>
 where
     Dim<D>: BodyDim<D>,
 {
     boundary.held = true;
+    let mut last_checkpoint = (sim.step, Instant::now());
     while sim.time < r.duration {
         if INTERRUPTED.load(Ordering::Relaxed) {
+            save(sim, &boundary)?;
             return Err(RunError::Interrupted {
                 step: sim.step,
-                checkpoint: false,
+                relaxation: true,
             });
+        }
+        let since = last_checkpoint.1.elapsed().as_secs_f64();
+        if checkpoint_due(policy, sim.step - last_checkpoint.0, since) {
+            save(sim, &boundary)?;
+            last_checkpoint = (sim.step, Instant::now());
         }
         sim.step(&mut boundary).map_err(RunError::Relaxation)?;
         let f = (-sim.dt / r.damping_time).exp();
@@ -333,9 +344,9 @@ where
     let hash = settings_hash(scene);
     let (mut sim, mut boundary, mut frames, mut bodies, mut gauges, mut diagnostics, mut prog) =
         if opts.restart {
-            resume(scene, opts, boundary, hash)?
+            resume(scene, opts, boundary, hash, probe)?
         } else {
-            start(scene, opts, boundary, probe)?
+            start(scene, opts, boundary, hash, probe)?
         };
 
     let bar = progress_bar(opts.quiet, scene.end_time);
@@ -459,7 +470,7 @@ where
         Some(e) => Err(RunError::Diverged(e)),
         None if interrupted => Err(RunError::Interrupted {
             step: sim.step,
-            checkpoint: true,
+            relaxation: false,
         }),
         None => Ok(report),
     }
@@ -477,12 +488,14 @@ type RunState<const D: usize> = (
     Progress,
 );
 
-/// The state of a run continued from the checkpoint in `opts.out`.
+/// The state of a run continued from the checkpoint in `opts.out` (one written during the
+/// relaxation continues the relaxation, then starts the run at t = 0).
 fn resume<const D: usize>(
     scene: &mut Scene<D>,
     opts: &RunOptions,
     mut boundary: Boundary<D>,
     hash: u64,
+    probe: &mut dyn FnMut(&Simulation<D>),
 ) -> Result<RunState<D>, RunError>
 where
     Dim<D>: BodyDim<D>,
@@ -492,11 +505,10 @@ where
         std::fs::read(&path).map_err(|e| RunError::Setup(format!("{}: {e}", path.display())))?;
     let (mut sim, extra) = checkpoint::decode::<D>(&bytes, scene.params.clone(), hash)
         .map_err(|e| RunError::Setup(format!("{}: {e}", path.display())))?;
+    drop(bytes);
     let prog: Progress = serde_json::from_slice(&extra)
         .map_err(|e| RunError::Setup(format!("{}: bad run state: {e}", path.display())))?;
     let frames = FrameWriter::resume(&opts.out, &scene.output_fields, prog.frames.clone())?;
-    restore(&mut boundary, &prog.bodies)
-        .map_err(|e| RunError::Setup(format!("{}: {e}", path.display())))?;
     let bodies = BodyWriter::new(
         &opts.out,
         &body_names(&boundary),
@@ -508,8 +520,15 @@ where
     let diagnostics = DiagnosticsWriter::new(&opts.out, scene, &boundary, prog.diagnostics.clone())
         .map_err(|e| RunError::Setup(format!("{}: {e}", path.display())))?;
     sim.domain = Some(domain_of(scene, &boundary.walls));
+    let writers = (frames, bodies, gauges, diagnostics);
+    if prog.relaxing {
+        return settle_and_begin(scene, opts, hash, boundary, sim, writers, prog, probe);
+    }
+    restore(&mut boundary, &prog.bodies)
+        .map_err(|e| RunError::Setup(format!("{}: {e}", path.display())))?;
     // The particles live in `sim` now.
     (scene.positions, scene.velocities) = (Vec::new(), Vec::new());
+    let (frames, bodies, gauges, diagnostics) = writers;
     Ok((sim, boundary, frames, bodies, gauges, diagnostics, prog))
 }
 
@@ -519,6 +538,7 @@ fn start<const D: usize>(
     scene: &mut Scene<D>,
     opts: &RunOptions,
     boundary: Boundary<D>,
+    hash: u64,
     probe: &mut dyn FnMut(&Simulation<D>),
 ) -> Result<RunState<D>, RunError>
 where
@@ -526,10 +546,10 @@ where
 {
     let mut sim = Simulation::new(scene.params.clone(), particles_of(scene));
     sim.domain = Some(domain_of(scene, &boundary.walls));
-    let mut frames = FrameWriter::new(&opts.out, &scene.output_fields)?;
-    let mut bodies = BodyWriter::new(&opts.out, &body_names(&boundary), Vec::new(), Vec::new())?;
-    let mut gauges = GaugeWriter::new(&opts.out, scene, None).map_err(RunError::Setup)?;
-    let mut diagnostics =
+    let frames = FrameWriter::new(&opts.out, &scene.output_fields)?;
+    let bodies = BodyWriter::new(&opts.out, &body_names(&boundary), Vec::new(), Vec::new())?;
+    let gauges = GaugeWriter::new(&opts.out, scene, None).map_err(RunError::Setup)?;
+    let diagnostics =
         DiagnosticsWriter::new(&opts.out, scene, &boundary, None).map_err(RunError::Setup)?;
     let mut prog = Progress {
         next_frame: scene.output_interval,
@@ -543,27 +563,69 @@ where
     let t_out = Instant::now();
     write_walls(&opts.out, &boundary.walls.points())?;
     prog.output_seconds = t_out.elapsed().as_secs_f64();
+    let writers = (frames, bodies, gauges, diagnostics);
+    settle_and_begin(scene, opts, hash, boundary, sim, writers, prog, probe)
+}
+
+/// The writers of frames, bodies, gauges and diagnostics.
+type Outputs<const D: usize> = (FrameWriter, BodyWriter, GaugeWriter<D>, DiagnosticsWriter);
+
+/// Run the scene's relaxation, if it has one, from `sim`'s state (the scene's fluid, or a
+/// checkpoint of the relaxation, `prog.relaxing`), checkpointed as the step loop is; then
+/// evaluate the first rates with the run's `boundary` and write frame 0.
+#[allow(clippy::too_many_arguments)]
+fn settle_and_begin<const D: usize>(
+    scene: &mut Scene<D>,
+    opts: &RunOptions,
+    hash: u64,
+    boundary: Boundary<D>,
+    mut sim: Simulation<D>,
+    (mut frames, mut bodies, mut gauges, mut diagnostics): Outputs<D>,
+    mut prog: Progress,
+    probe: &mut dyn FnMut(&Simulation<D>),
+) -> Result<RunState<D>, RunError>
+where
+    Dim<D>: BodyDim<D>,
+{
     let mut boundary = match scene.relaxation.clone() {
         None => boundary,
         Some(r) => {
             // The run's walls are built again after the relaxation, so that their wall
             // particles are not held beside those of the walls with the gates.
             drop(boundary);
-            let gated = gated_boundary_of(scene, &r)?;
+            let mut gated = gated_boundary_of(scene, &r)?;
+            if prog.relaxing {
+                restore(&mut gated, &prog.bodies).map_err(RunError::Setup)?;
+            }
             // The particles live in `sim` now (the relaxation still needs their velocities).
             scene.positions = Vec::new();
             if !opts.quiet && std::io::stderr().is_terminal() {
                 eprintln!(
-                    "relaxation: the fluid settles for {:.4} s of simulated time before t = 0",
-                    r.duration
+                    "relaxation: the fluid settles for {:.4} s of simulated time before t = 0 \
+                     (from {:.4} s)",
+                    r.duration, sim.time
                 );
             }
-            let t0 = Instant::now();
+            let (t0, before) = (Instant::now(), prog.relaxation_seconds);
             let velocities = std::mem::take(&mut scene.velocities);
-            match relax((&r, gated), &velocities, &mut sim) {
+            let mut save = |sim: &Simulation<D>, gated: &Boundary<D>| {
+                prog.relaxing = true;
+                prog.relaxation_steps = sim.step;
+                prog.relaxation_seconds = before + t0.elapsed().as_secs_f64();
+                let writers = (&frames, gated, &bodies, &mut gauges, &mut diagnostics);
+                write_checkpoint(&opts.out, sim, hash, &mut prog, writers)
+            };
+            match relax(
+                (&r, gated),
+                &velocities,
+                &mut sim,
+                &scene.checkpoint,
+                &mut save,
+            ) {
                 Ok(steps) => {
-                    (prog.relaxation_steps, prog.relaxation_seconds) =
-                        (steps, t0.elapsed().as_secs_f64())
+                    prog.relaxing = false;
+                    prog.relaxation_steps = steps;
+                    prog.relaxation_seconds = before + t0.elapsed().as_secs_f64();
                 }
                 Err(RunError::Relaxation(e)) => {
                     // Keep the last good state of the relaxation as frame 0 for inspection.

@@ -1,6 +1,7 @@
 //! The `seawall` binary as a child process under signals: Ctrl-C writes a checkpoint and
-//! exits with 130; SIGKILL mid-run leaves only complete frames, and the restart continues
-//! to the same frames, byte for byte, as an uninterrupted run.
+//! exits with 130, also during the relaxation before t = 0; SIGKILL mid-run leaves only
+//! complete frames; and the restart continues to the same frames, byte for byte, as an
+//! uninterrupted run.
 
 use std::fs;
 use std::path::Path;
@@ -18,12 +19,24 @@ const SETS: [&str; 6] = [
     "checkpoint.every_steps=100",
 ];
 
+/// The embedded dam break with its relaxation (3 280 steps), a checkpoint every 200 steps.
+const RELAXED: [&str; 4] = [
+    "--set",
+    "time.end=0.02",
+    "--set",
+    "checkpoint.every_steps=200",
+];
+
 fn seawall(args: &[&str]) -> Command {
+    seawall_with(args, &SETS)
+}
+
+fn seawall_with(args: &[&str], sets: &[&str]) -> Command {
     let mut c = Command::new(env!("CARGO_BIN_EXE_seawall"));
     // The tests run side by side: no polling threads taking the cores from each other.
     c.env("SEAWALL_WAIT", "passive");
     c.args(args)
-        .args(SETS)
+        .args(sets)
         .arg("--quiet")
         .stdout(Stdio::null())
         .stderr(Stdio::piped());
@@ -109,4 +122,49 @@ fn sigkill_mid_run_loses_only_work_since_the_checkpoint() {
         assert!(run_to_end(&["run", "--out", out]).success());
     }
     assert_eq!(listed_frames(killed.path()), listed_frames(straight.path()));
+}
+
+#[test]
+fn ctrl_c_during_the_relaxation_writes_a_checkpoint_that_continues_it_exactly() {
+    let (straight, split) = (tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap());
+    let straight_out = straight.path().to_str().unwrap();
+    let run = |args: &[&str]| seawall_with(args, &RELAXED).status().unwrap();
+    assert!(run(&["run", "--out", straight_out]).success());
+
+    let out = split.path().to_str().unwrap();
+    let child = seawall_with(&["run", "--out", out], &RELAXED)
+        .spawn()
+        .unwrap();
+    // The first checkpoint is the relaxation's, at its step 200 of 3 280.
+    let checkpoint = split.path().join("checkpoint");
+    while !checkpoint.exists() {
+        sleep(Duration::from_millis(5));
+    }
+    let pid = child.id().to_string();
+    assert!(
+        Command::new("kill")
+            .args(["-INT", &pid])
+            .status()
+            .unwrap()
+            .success()
+    );
+    let stopped = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&stopped.stderr);
+    assert_eq!(stopped.status.code(), Some(130), "{stderr}");
+    assert!(
+        stderr.contains("during the relaxation") && stderr.contains("--restart"),
+        "{stderr}"
+    );
+    assert!(!split.path().join("frames/run.pvd").exists());
+    assert!(run(&["run", "--restart", out]).success());
+
+    let (a, b) = (summary(straight.path()), summary(split.path()));
+    assert_eq!(b["status"], "finished");
+    assert_eq!(a["relaxation_steps"], b["relaxation_steps"]);
+    assert_eq!(a["steps"], b["steps"]);
+    assert_eq!(listed_frames(split.path()), listed_frames(straight.path()));
+    assert!(
+        fs::read(split.path().join("diagnostics.csv")).unwrap()
+            == fs::read(straight.path().join("diagnostics.csv")).unwrap()
+    );
 }

@@ -5,7 +5,7 @@
 
 use std::fs;
 use std::path::Path;
-use std::process::{Command, ExitStatus, Stdio};
+use std::process::{Child, Command, ExitStatus, Stdio};
 use std::thread::sleep;
 use std::time::Duration;
 
@@ -69,20 +69,20 @@ fn listed_frames(dir: &Path) -> Vec<(String, Vec<u8>)> {
         .collect()
 }
 
+/// Send SIGINT, as Ctrl-C does, to `child`.
+fn ctrl_c(child: &Child) {
+    let pid = child.id().to_string();
+    let kill = Command::new("kill").args(["-INT", &pid]).status();
+    assert!(kill.unwrap().success());
+}
+
 #[test]
 fn ctrl_c_writes_a_checkpoint_and_the_run_continues_from_it() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().to_str().unwrap();
     let mut child = seawall(&["run", "--out", out]).spawn().unwrap();
     sleep(Duration::from_millis(1500));
-    let pid = child.id().to_string();
-    assert!(
-        Command::new("kill")
-            .args(["-INT", &pid])
-            .status()
-            .unwrap()
-            .success()
-    );
+    ctrl_c(&child);
     let status = child.wait().unwrap();
     if status.success() {
         eprintln!("the run finished before the signal; nothing to check");
@@ -140,14 +140,7 @@ fn ctrl_c_during_the_relaxation_writes_a_checkpoint_that_continues_it_exactly() 
     while !checkpoint.exists() {
         sleep(Duration::from_millis(5));
     }
-    let pid = child.id().to_string();
-    assert!(
-        Command::new("kill")
-            .args(["-INT", &pid])
-            .status()
-            .unwrap()
-            .success()
-    );
+    ctrl_c(&child);
     let stopped = child.wait_with_output().unwrap();
     let stderr = String::from_utf8_lossy(&stopped.stderr);
     assert_eq!(stopped.status.code(), Some(130), "{stderr}");

@@ -501,11 +501,12 @@ where
     Dim<D>: BodyDim<D>,
 {
     let path = checkpoint_path(&opts.out);
-    let bytes =
-        std::fs::read(&path).map_err(|e| RunError::Setup(format!("{}: {e}", path.display())))?;
-    let (mut sim, extra) = checkpoint::decode::<D>(&bytes, scene.params.clone(), hash)
-        .map_err(|e| RunError::Setup(format!("{}: {e}", path.display())))?;
-    drop(bytes);
+    let at = |e: &dyn std::fmt::Display| RunError::Setup(format!("{}: {e}", path.display()));
+    let file = std::fs::File::open(&path).map_err(|e| at(&e))?;
+    let len = file.metadata().map_err(|e| at(&e))?.len();
+    let mut file = std::io::BufReader::new(file);
+    let (mut sim, extra) =
+        checkpoint::read::<D>(&mut file, len, scene.params.clone(), hash).map_err(|e| at(&e))?;
     let prog: Progress = serde_json::from_slice(&extra)
         .map_err(|e| RunError::Setup(format!("{}: bad run state: {e}", path.display())))?;
     let frames = FrameWriter::resume(&opts.out, &scene.output_fields, prog.frames.clone())?;

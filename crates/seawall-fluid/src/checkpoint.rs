@@ -8,11 +8,10 @@
 //! version 2) the variable viscosity `alpha` and the viscosity switches (Balsara's `f` and
 //! `d alpha/dt` per particle), each as a count `u64` (0 when the run has none) and that
 //! many values, then the caller's extra bytes (length-prefixed), then an FNV-1a checksum
-//! `u64` of everything before it. [`write`]
-//! streams it to the caller's writer (its file), without a copy of the state in memory;
-//! decoding reads the caller's bytes.
+//! `u64` of everything before it. [`write`] streams it to the caller's writer (its file)
+//! and [`read`] from the caller's reader, without a copy of the state in memory.
 
-use std::io::{self, Write};
+use std::io::{self, Read, Write};
 
 use crate::particles::Particles;
 use crate::scheme::Switch;
@@ -153,33 +152,35 @@ pub fn write<const D: usize>(
     w.write_all(&sum.to_le_bytes())
 }
 
-/// A cursor over the checkpoint bytes; running past the end is [`CheckpointError::Corrupt`].
-struct Reader<'a> {
-    bytes: &'a [u8],
+/// A reader of the checkpoint that keeps the FNV-1a hash of what it has read; running
+/// past the end is [`CheckpointError::Corrupt`].
+struct Reader<R> {
+    inner: R,
+    hash: u64,
 }
 
-impl Reader<'_> {
-    fn take(&mut self, n: usize) -> Result<&[u8], CheckpointError> {
-        if self.bytes.len() < n {
-            return Err(CheckpointError::Corrupt);
-        }
-        let (head, tail) = self.bytes.split_at(n);
-        self.bytes = tail;
-        Ok(head)
+impl<R: Read> Reader<R> {
+    fn bytes<const N: usize>(&mut self) -> Result<[u8; N], CheckpointError> {
+        let mut b = [0; N];
+        self.inner
+            .read_exact(&mut b)
+            .map_err(|_| CheckpointError::Corrupt)?;
+        self.hash = fnv1a_continue(self.hash, &b);
+        Ok(b)
+    }
+    fn vec(&mut self, n: usize) -> Result<Vec<u8>, CheckpointError> {
+        let mut b = vec![0; n];
+        self.inner
+            .read_exact(&mut b)
+            .map_err(|_| CheckpointError::Corrupt)?;
+        self.hash = fnv1a_continue(self.hash, &b);
+        Ok(b)
     }
     fn u32(&mut self) -> Result<u32, CheckpointError> {
-        Ok(u32::from_le_bytes(
-            self.take(4)?
-                .try_into()
-                .map_err(|_| CheckpointError::Corrupt)?,
-        ))
+        Ok(u32::from_le_bytes(self.bytes()?))
     }
     fn u64(&mut self) -> Result<u64, CheckpointError> {
-        Ok(u64::from_le_bytes(
-            self.take(8)?
-                .try_into()
-                .map_err(|_| CheckpointError::Corrupt)?,
-        ))
+        Ok(u64::from_le_bytes(self.bytes()?))
     }
     fn f64(&mut self) -> Result<f64, CheckpointError> {
         Ok(f64::from_bits(self.u64()?))
@@ -190,27 +191,42 @@ impl Reader<'_> {
     fn vectors<const D: usize>(&mut self, n: usize) -> Result<Vec<Vector<D>>, CheckpointError> {
         (0..n)
             .map(|_| {
-                Ok(Vector::<D>::from(
-                    <[f64; D]>::try_from(self.scalars(D)?).map_err(|_| CheckpointError::Corrupt)?,
-                ))
+                let mut v = Vector::<D>::zeros();
+                for c in v.iter_mut() {
+                    *c = self.f64()?;
+                }
+                Ok(v)
             })
             .collect()
     }
 }
 
-/// Decode a checkpoint written by [`encode`] for a run with `params` and `settings_hash`.
-/// Returns the simulation, ready to take its next step, and the caller's extra bytes.
+/// Decode the checkpoint `bytes` written by [`write`]: [`read`] over a slice.
 pub fn decode<const D: usize>(
     bytes: &[u8],
     params: FluidParams<D>,
     settings_hash: u64,
 ) -> Result<(Simulation<D>, Vec<u8>), CheckpointError> {
-    if bytes.len() < MAGIC.len() || &bytes[..MAGIC.len()] != MAGIC {
+    read(&mut &bytes[..], bytes.len() as u64, params, settings_hash)
+}
+
+/// Read a checkpoint of `len` bytes written by [`write`] for a run with `params` and
+/// `settings_hash` from `r` (a buffered reader on its file: the file is not held in memory
+/// beside the state it decodes to). Returns the simulation, ready to take its next step,
+/// and the caller's extra bytes; the checksum is checked at the end.
+pub fn read<const D: usize>(
+    r: &mut impl Read,
+    len: u64,
+    params: FluidParams<D>,
+    settings_hash: u64,
+) -> Result<(Simulation<D>, Vec<u8>), CheckpointError> {
+    let mut rd = Reader {
+        inner: r,
+        hash: fnv1a(&[]),
+    };
+    if rd.bytes::<12>().ok().as_ref() != Some(MAGIC) {
         return Err(CheckpointError::NotACheckpoint);
     }
-    let mut rd = Reader {
-        bytes: &bytes[MAGIC.len()..],
-    };
     let version = rd.u32()?;
     if version != FORMAT_VERSION {
         return Err(CheckpointError::Version { found: version });
@@ -219,22 +235,12 @@ pub fn decode<const D: usize>(
     if dim as usize != D {
         return Err(CheckpointError::Dimension { found: dim });
     }
-    if bytes.len() < 8
-        || fnv1a(&bytes[..bytes.len() - 8])
-            != u64::from_le_bytes(
-                bytes[bytes.len() - 8..]
-                    .try_into()
-                    .map_err(|_| CheckpointError::Corrupt)?,
-            )
-    {
-        return Err(CheckpointError::Corrupt);
-    }
     if rd.u64()? != settings_hash {
         return Err(CheckpointError::OtherSettings);
     }
     let n = usize::try_from(rd.u64()?).map_err(|_| CheckpointError::Corrupt)?;
     // Every particle takes at least this many bytes: refuse absurd counts before allocating.
-    if n.saturating_mul(8 * (4 * D + 2) + 4) > bytes.len() {
+    if (n as u64).saturating_mul(8 * (4 * D as u64 + 2) + 4) > len {
         return Err(CheckpointError::Corrupt);
     }
     let step = rd.u64()?;
@@ -247,7 +253,7 @@ pub fn decode<const D: usize>(
     let drho = rd.scalars(n)?;
     let xsph = rd.vectors::<D>(n)?;
     // Optional per-particle arrays: none, or one entry per particle.
-    let count = |rd: &mut Reader| -> Result<usize, CheckpointError> {
+    let count = |rd: &mut Reader<_>| -> Result<usize, CheckpointError> {
         match rd.u64()? {
             0 => Ok(0),
             c if c == n as u64 => Ok(n),
@@ -265,13 +271,21 @@ pub fn decode<const D: usize>(
             })
         })
         .collect::<Result<Vec<_>, _>>()?;
+    let extra_len = rd.u64()?;
+    if extra_len > len {
+        return Err(CheckpointError::Corrupt);
+    }
+    let extra = rd.vec(extra_len as usize)?;
+    let sum = rd.hash;
+    // The checksum, and nothing after it.
+    if u64::from_le_bytes(rd.bytes()?) != sum || rd.inner.read(&mut [0]).ok() != Some(0) {
+        return Err(CheckpointError::Corrupt);
+    }
     if (alpha_n > 0) != params.variable_alpha.is_some()
         || (switch_n > 0) != params.per_particle_alpha()
     {
         return Err(CheckpointError::OtherSettings);
     }
-    let extra_len = usize::try_from(rd.u64()?).map_err(|_| CheckpointError::Corrupt)?;
-    let extra = rd.take(extra_len)?.to_vec();
     let particles = Particles {
         x,
         v,
@@ -431,6 +445,12 @@ mod tests {
         assert_eq!(
             decode::<2>(&other, p(), 7).err(),
             Some(CheckpointError::Version { found: 9 })
+        );
+        let mut longer = bytes.clone();
+        longer.push(0);
+        assert_eq!(
+            decode::<2>(&longer, p(), 7).err(),
+            Some(CheckpointError::Corrupt)
         );
         let mut flipped = bytes.clone();
         let mid = flipped.len() / 2;

@@ -132,12 +132,13 @@ fn ctrl_c_during_the_relaxation_writes_a_checkpoint_that_continues_it_exactly() 
     assert!(run(&["run", "--out", straight_out]).success());
 
     let out = split.path().to_str().unwrap();
-    let child = seawall_with(&["run", "--out", out], &RELAXED)
+    let mut child = seawall_with(&["run", "--out", out], &RELAXED)
         .spawn()
         .unwrap();
     // The first checkpoint is the relaxation's, at its step 200 of 3 280.
     let checkpoint = split.path().join("checkpoint");
     while !checkpoint.exists() {
+        assert!(child.try_wait().unwrap().is_none(), "the run ended first");
         sleep(Duration::from_millis(5));
     }
     ctrl_c(&child);

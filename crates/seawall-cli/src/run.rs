@@ -516,17 +516,16 @@ where
         prog.body_rows.clone(),
         prog.body_frames.clone(),
     )?;
-    let gauges = GaugeWriter::new(&opts.out, scene, Some(prog.gauges.clone()))
-        .map_err(|e| RunError::Setup(format!("{}: {e}", path.display())))?;
+    let gauges =
+        GaugeWriter::new(&opts.out, scene, Some(prog.gauges.clone())).map_err(|e| at(&e))?;
     let diagnostics = DiagnosticsWriter::new(&opts.out, scene, &boundary, prog.diagnostics.clone())
-        .map_err(|e| RunError::Setup(format!("{}: {e}", path.display())))?;
+        .map_err(|e| at(&e))?;
     sim.domain = Some(domain_of(scene, &boundary.walls));
     let writers = (frames, bodies, gauges, diagnostics);
     if prog.relaxing {
         return settle_and_begin(scene, opts, hash, boundary, sim, writers, prog, probe);
     }
-    restore(&mut boundary, &prog.bodies)
-        .map_err(|e| RunError::Setup(format!("{}: {e}", path.display())))?;
+    restore(&mut boundary, &prog.bodies).map_err(|e| at(&e))?;
     // The particles live in `sim` now.
     (scene.positions, scene.velocities) = (Vec::new(), Vec::new());
     let (frames, bodies, gauges, diagnostics) = writers;

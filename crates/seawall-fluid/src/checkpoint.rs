@@ -160,20 +160,22 @@ struct Reader<R> {
 }
 
 impl<R: Read> Reader<R> {
+    /// Fill `b` from the checkpoint and hash it.
+    fn fill(&mut self, b: &mut [u8]) -> Result<(), CheckpointError> {
+        self.inner
+            .read_exact(b)
+            .map_err(|_| CheckpointError::Corrupt)?;
+        self.hash = fnv1a_continue(self.hash, b);
+        Ok(())
+    }
     fn bytes<const N: usize>(&mut self) -> Result<[u8; N], CheckpointError> {
         let mut b = [0; N];
-        self.inner
-            .read_exact(&mut b)
-            .map_err(|_| CheckpointError::Corrupt)?;
-        self.hash = fnv1a_continue(self.hash, &b);
+        self.fill(&mut b)?;
         Ok(b)
     }
     fn vec(&mut self, n: usize) -> Result<Vec<u8>, CheckpointError> {
         let mut b = vec![0; n];
-        self.inner
-            .read_exact(&mut b)
-            .map_err(|_| CheckpointError::Corrupt)?;
-        self.hash = fnv1a_continue(self.hash, &b);
+        self.fill(&mut b)?;
         Ok(b)
     }
     fn u32(&mut self) -> Result<u32, CheckpointError> {

@@ -13,7 +13,7 @@ use crate::run::{RunOptions, run};
 use crate::validation::chart::surge_chart;
 use crate::validation::metrics::{SHIFT_HI, SHIFT_LO, SHIFT_STEP, best_shift, mean_abs_rel_error};
 use crate::validation::reference::Series;
-use crate::validation_run::refuse_resume;
+use crate::validation_run::Resume;
 
 /// The case, embedded so that validation runs from any directory.
 pub const CASE: &str = include_str!("../../../cases/dam_break_2d.yaml");
@@ -94,7 +94,11 @@ pub fn validate(
         sets.push("resolution.dp=0.0028575".into());
     }
     sets.extend(overrides.iter().cloned());
-    refuse_resume("dam_break_2d", "the surge front")?;
+    let resume = Resume::Refused {
+        case: "dam_break_2d",
+        what: "the surge front",
+    };
+    resume.check()?;
     let case = seawall_case::parse_str(CASE, FILE, &sets).map_err(|e| e.to_string())?;
     let mut scene = case.build::<2>().map_err(|e| e.to_string())?;
     let mut front = FrontTracker::new(&scene);
@@ -104,7 +108,8 @@ pub fn validate(
         quiet,
         restart: false,
     };
-    let report = run(&mut scene, &opts, &mut |sim| front.sample(sim)).map_err(|e| e.to_string())?;
+    let report =
+        run(&mut scene, &opts, &mut |sim| front.sample(sim)).map_err(|e| resume.error(e))?;
 
     let mm = Series::parse(
         "martin_moyce_1952",

@@ -292,6 +292,12 @@ fn command(command: Command) -> ExitCode {
             match result {
                 Ok(true) => ExitCode::SUCCESS,
                 Ok(false) => ExitCode::from(1),
+                Err(e)
+                    if seawall_cli::run::INTERRUPTED.load(std::sync::atomic::Ordering::Relaxed) =>
+                {
+                    eprintln!("{e}");
+                    ExitCode::from(130)
+                }
                 Err(e) => {
                     eprintln!("error: {e}");
                     ExitCode::from(2)

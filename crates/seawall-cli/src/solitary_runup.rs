@@ -12,7 +12,7 @@ use serde_json::json;
 
 use crate::validation::chart::lines_chart;
 use crate::validation::reference::{Series, read_csv};
-use crate::validation_run::{refuse_resume, run_case, write_metrics};
+use crate::validation_run::{Resume, run_case, write_metrics};
 
 /// The case, embedded so that validation runs from any directory.
 pub const CASE: &str = include_str!("../../../validation/solitary_runup/solitary_runup.yaml");
@@ -27,6 +27,11 @@ const PROFILES_LAB: &str =
 /// are read relative to it).
 pub const FILE: &str = "validation/solitary_runup/solitary_runup.yaml";
 
+/// The profiles are sampled in memory during the run.
+const RESUME: Resume = Resume::Refused {
+    case: "solitary_runup",
+    what: "the free-surface profile",
+};
 /// Still-water depth of the case [m], the beach's cot(beta), and the initial shoreline [m].
 const DEPTH: f64 = 1.0;
 const COT_BETA: f64 = 19.85;
@@ -187,7 +192,7 @@ fn run_wave(
             sampled[k] = Some([surface(&snap, dp, &grid), surface(&snap, dp, &at_lab[k])]);
         }
     };
-    let (scene, report) = run_case::<2>(CASE, FILE, &all, dir, quiet, &mut probe)?;
+    let (scene, report) = run_case::<2>(RESUME, CASE, FILE, &all, dir, quiet, &mut probe)?;
     let runup_rows = read_csv(&dir.join("gauges").join("runup.csv"))?;
     let shore = runup_rows
         .column("runup_m")
@@ -250,7 +255,7 @@ pub fn validate(
     overrides: &[String],
     quiet: bool,
 ) -> Result<bool, String> {
-    refuse_resume("solitary_runup", "the free-surface profile")?;
+    RESUME.check()?;
     let lab_runups = Series::parse(
         "lab runs",
         RUNUP_LAB,

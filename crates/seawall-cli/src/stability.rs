@@ -23,8 +23,13 @@ use serde_json::Value;
 
 use crate::output::write_json;
 use crate::run::{RunError, RunOptions, run};
-use crate::validation_run::refuse_resume;
+use crate::validation_run::Resume;
 
+/// The studies keep their indicators in memory during the runs.
+const RESUME: Resume = Resume::Refused {
+    case: "stability",
+    what: "each study's indicator",
+};
 /// The coarse dam break (studies 1, 2, 6), a/dp = 10 for `--quick` (20).
 const DAM_BREAK: CaseFile = CaseFile {
     text: include_str!("../../../validation/stability/dam_break.yaml"),
@@ -205,7 +210,7 @@ fn run_scene(
     let error = match run(scene, &opts, probe) {
         Ok(_) => None,
         Err(e @ (RunError::Diverged(_) | RunError::Relaxation(_))) => Some(e.to_string()),
-        Err(e) => return Err(format!("{}: {e}", out.display())),
+        Err(e) => return Err(format!("{}: {}", out.display(), RESUME.error(e))),
     };
     let path = out.join("summary.json");
     let text = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
@@ -302,7 +307,7 @@ fn all(ctx: &Ctx) -> Result<Vec<Study>, String> {
 
 /// Run every study into `out`; returns whether every recommended setting is stable.
 pub fn validate(out: &Path, quick: bool, overrides: &[String]) -> Result<bool, String> {
-    refuse_resume("stability", "each study's indicator")?;
+    RESUME.check()?;
     let ctx = Ctx {
         out: out.to_path_buf(),
         quick,

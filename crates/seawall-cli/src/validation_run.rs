@@ -11,28 +11,60 @@ use seawall_fluid::Simulation;
 use serde_json::json;
 
 use crate::output::write_json;
-use crate::run::{RunOptions, RunReport, run};
+use crate::run::{RunError, RunOptions, RunReport, run};
 use crate::validation::reference::read_csv;
 
 /// Set by `seawall validate --resume`: [`run_case`] continues the run in its output
 /// directory from the checkpoint there instead of starting it again.
 pub static RESUME: AtomicBool = AtomicBool::new(false);
 
-/// An error if `--resume` was given to a validation (`case`) that samples its record in
-/// memory during the run (`what`), which a resumed run would lack before the checkpoint.
-pub fn refuse_resume(case: &str, what: &str) -> Result<(), String> {
-    if RESUME.load(Ordering::Relaxed) {
-        return Err(format!(
-            "`--resume` is not supported by {case}: {what} is sampled in memory during the run, \
-             so a resumed run would lack the part before the checkpoint; run it again"
-        ));
+/// Whether a validation continues an interrupted run with `--resume`.
+#[derive(Clone, Copy, Debug)]
+pub enum Resume {
+    /// It reads its whole record back from the output directory, so it resumes.
+    Supported,
+    /// It samples its record in memory during the run, which a resumed run would lack
+    /// before the checkpoint, so it refuses `--resume`.
+    Refused {
+        /// The validation's name.
+        case: &'static str,
+        /// What it samples in memory.
+        what: &'static str,
+    },
+}
+
+impl Resume {
+    /// An error if `--resume` was given and the validation refuses it.
+    pub fn check(self) -> Result<(), String> {
+        match self {
+            Resume::Refused { case, what } if RESUME.load(Ordering::Relaxed) => Err(format!(
+                "`--resume` is not supported by {case}: {what} is sampled in memory during the \
+                 run, so a resumed run would lack the part before the checkpoint; run it again"
+            )),
+            _ => Ok(()),
+        }
     }
-    Ok(())
+
+    /// The run's error as the validation reports it: an interrupt says how to go on.
+    pub fn error(self, e: RunError) -> String {
+        match (&e, self) {
+            (RunError::Interrupted { .. }, Resume::Supported) => {
+                format!("{e}; the same command with --resume continues it")
+            }
+            (RunError::Interrupted { .. }, Resume::Refused { case, what }) => format!(
+                "{e}, but {case} samples {what} in memory during the run and does not resume: \
+                 run it again"
+            ),
+            _ => e.to_string(),
+        }
+    }
 }
 
 /// Parse the embedded case `text` (named `file` in errors) with the overrides `sets`,
-/// build it and run it into `out`; `probe` sees the simulation after every step.
+/// build it and run it into `out`, continuing from the checkpoint there under `--resume`
+/// where the validation does (`resume`); `probe` sees the simulation after every step.
 pub fn run_case<const D: usize>(
+    resume: Resume,
     text: &str,
     file: &str,
     sets: &[String],
@@ -43,6 +75,7 @@ pub fn run_case<const D: usize>(
 where
     Dim<D>: BodyDim<D>,
 {
+    resume.check()?;
     let case = seawall_case::parse_str(text, file, sets).map_err(|e| e.to_string())?;
     let mut scene = case.build::<D>().map_err(|e| e.to_string())?;
     let opts = RunOptions {
@@ -51,7 +84,7 @@ where
         quiet,
         restart: RESUME.load(Ordering::Relaxed),
     };
-    let report = run(&mut scene, &opts, probe).map_err(|e| e.to_string())?;
+    let report = run(&mut scene, &opts, probe).map_err(|e| resume.error(e))?;
     Ok((scene, report))
 }
 

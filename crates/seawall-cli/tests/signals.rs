@@ -1,7 +1,8 @@
 //! The `seawall` binary as a child process under signals: Ctrl-C writes a checkpoint and
 //! exits with 130, also during the relaxation before t = 0; SIGKILL mid-run leaves only
 //! complete frames; and the restart continues to the same frames, byte for byte, as an
-//! uninterrupted run.
+//! uninterrupted run. An interrupted `seawall validate` exits with 130 too, and resumes to
+//! the same record or, where it samples in memory, says to run it again.
 
 use std::fs;
 use std::path::Path;
@@ -160,5 +161,84 @@ fn ctrl_c_during_the_relaxation_writes_a_checkpoint_that_continues_it_exactly() 
     assert!(
         fs::read(split.path().join("diagnostics.csv")).unwrap()
             == fs::read(straight.path().join("diagnostics.csv")).unwrap()
+    );
+}
+
+/// Start `seawall validate` with `args`, send Ctrl-C once its first checkpoint is written,
+/// and return its exit status and stderr.
+fn validate_until_the_first_checkpoint(args: &[&str], out: &Path) -> (Option<i32>, String) {
+    let mut child = seawall_with(&["validate"], args)
+        .arg("--out")
+        .arg(out)
+        .spawn()
+        .unwrap();
+    while !out.join("checkpoint").exists() {
+        assert!(child.try_wait().unwrap().is_none(), "the run ended first");
+        sleep(Duration::from_millis(5));
+    }
+    ctrl_c(&child);
+    let stopped = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&stopped.stderr).into_owned();
+    (stopped.status.code(), stderr)
+}
+
+#[test]
+fn an_interrupted_validation_exits_130_and_resumes_to_the_same_record() {
+    // The quick Lobovsky dam break (6 920 steps) without its relaxation, so that the first
+    // checkpoint is after t = 0, with its pressure probes' record on disk.
+    let args = [
+        "lobovsky_2d",
+        "--quick",
+        "--set",
+        "relaxation=null",
+        "--set",
+        "checkpoint.every_steps=1000",
+    ];
+    let (straight, split) = (tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap());
+    let run = |extra: &[&str], out: &Path| {
+        let all: Vec<&str> = args.iter().chain(extra).copied().collect();
+        let status = seawall_with(&["validate"], &all)
+            .arg("--out")
+            .arg(out)
+            .status()
+            .unwrap();
+        status.code()
+    };
+    let code = run(&[], straight.path());
+    assert!(matches!(code, Some(0 | 1)), "exit status {code:?}");
+
+    let (code, stderr) = validate_until_the_first_checkpoint(&args, split.path());
+    assert_eq!(code, Some(130), "{stderr}");
+    assert!(
+        stderr.contains("interrupted after step") && stderr.contains("with --resume continues"),
+        "{stderr}"
+    );
+    let code = run(&["--resume"], split.path());
+    assert!(matches!(code, Some(0 | 1)), "exit status {code:?}");
+
+    let metrics = |dir: &Path| -> serde_json::Value {
+        serde_json::from_str(&fs::read_to_string(dir.join("metrics.json")).unwrap()).unwrap()
+    };
+    let (a, b) = (metrics(straight.path()), metrics(split.path()));
+    assert!(b.get("run_error").is_none(), "{b}");
+    assert_eq!(a["steps"], b["steps"]);
+    assert_eq!(a["sensors"], b["sensors"], "the resumed record differs");
+}
+
+#[test]
+fn an_interrupted_validation_that_samples_in_memory_says_to_run_it_again() {
+    let dir = tempfile::tempdir().unwrap();
+    let args = [
+        "dam_break_2d",
+        "--quick",
+        "--set",
+        "checkpoint.every_steps=200",
+    ];
+    let (code, stderr) = validate_until_the_first_checkpoint(&args, dir.path());
+    assert_eq!(code, Some(130), "{stderr}");
+    assert!(
+        stderr.contains("dam_break_2d samples the surge front in memory")
+            && stderr.contains("run it again"),
+        "{stderr}"
     );
 }

@@ -13,7 +13,7 @@ use seawall_boundary::{BodyDim, Dim};
 
 use crate::validation::chart::surge_chart;
 use crate::validation::reference::read_csv;
-use crate::validation_run::{Resume, elevation_gauge, run_case, write_metrics};
+use crate::validation_run::{elevation_gauge, run_case, write_metrics};
 
 /// The case, embedded so that validation runs from any directory.
 pub const CASE: &str = include_str!("../../../validation/box_drop_2d/box_drop_2d.yaml");
@@ -109,8 +109,7 @@ fn validate_case<const D: usize>(
 where
     Dim<D>: BodyDim<D>,
 {
-    let (scene, report) =
-        run_case::<D>(Resume::Supported, case, file, sets, out, quiet, &mut |_| {})?;
+    let (scene, report) = run_case::<D>(case, file, sets, out, quiet)?;
     let dp = scene.params.dp;
     // The case's gauges read the surface elevation z; eta is its rise above the still water.
     let eta: Vec<Vec<(f64, f64)>> = ["eta_1m", "eta_2m"]

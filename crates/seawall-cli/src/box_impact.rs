@@ -9,7 +9,7 @@ use serde_json::json;
 use crate::validation::chart::{Panel, line_panels};
 use crate::validation::metrics::{first_crossing, peak, time_average};
 use crate::validation::reference::{Series, read_csv};
-use crate::validation_run::{Resume, print_verdict, run_case, write_metrics};
+use crate::validation_run::{print_verdict, run_case, write_metrics};
 
 /// The case, embedded so that validation runs from any directory.
 pub const CASE: &str = include_str!("../../../validation/box_impact_3d/box_impact_3d.yaml");
@@ -59,15 +59,7 @@ pub fn validate(
         sets.extend(QUICK.iter().map(|s| s.to_string()));
     }
     sets.extend(overrides.iter().cloned());
-    let (scene, report) = run_case::<3>(
-        Resume::Supported,
-        CASE,
-        FILE,
-        &sets,
-        out,
-        quiet,
-        &mut |_| {},
-    )?;
+    let (scene, report) = run_case::<3>(CASE, FILE, &sets, out, quiet)?;
     let t_end = scene.end_time;
     let sim = read_csv(&out.join("gauges").join("F.csv"))?
         .pairs("time_s", "fx_n")

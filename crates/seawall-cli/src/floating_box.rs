@@ -8,7 +8,7 @@ use serde_json::json;
 
 use crate::validation::chart::surge_chart;
 use crate::validation::reference::read_csv;
-use crate::validation_run::{Resume, elevation_gauge, run_case, write_metrics};
+use crate::validation_run::{elevation_gauge, run_case, write_metrics};
 
 /// The case, embedded so that validation runs from any directory.
 pub const CASE: &str = include_str!("../../../validation/floating_box_2d/floating_box_2d.yaml");
@@ -55,15 +55,7 @@ pub fn validate(
         ));
     }
     sets.extend(overrides.iter().cloned());
-    let (scene, report) = run_case::<2>(
-        Resume::Supported,
-        CASE,
-        FILE,
-        &sets,
-        out,
-        quiet,
-        &mut |_| {},
-    )?;
+    let (scene, report) = run_case::<2>(CASE, FILE, &sets, out, quiet)?;
     let dp = scene.params.dp;
     // The mean of the two elevation gauges of the case, away from the box.
     let (left, right) = (

@@ -12,9 +12,7 @@ use crate::output::write_json;
 use crate::validation::chart::{Panel, line_panels};
 use crate::validation::metrics::{first_crossing, mean_abs_error, peak, time_average};
 use crate::validation::reference::Series;
-use crate::validation_run::{
-    Resume, gauge_rows, print_verdict, run_case, stopped_run, write_metrics,
-};
+use crate::validation_run::{gauge_rows, print_verdict, run_case, stopped_run, write_metrics};
 
 /// The case, embedded so that validation runs from any directory.
 pub const CASE: &str = include_str!("../../../validation/lobovsky_2d/lobovsky_2d.yaml");
@@ -395,15 +393,7 @@ pub fn validate(
     }
     sets.extend(overrides.iter().cloned());
     let started = SystemTime::now();
-    match run_case::<2>(
-        Resume::Supported,
-        CASE,
-        FILE,
-        &sets,
-        out,
-        quiet,
-        &mut |_| {},
-    ) {
+    match run_case::<2>(CASE, FILE, &sets, out, quiet) {
         Ok((scene, report)) => {
             let a = Analysis::new(out, &scene, scene.end_time)?;
             a.charts(out)?;

@@ -12,7 +12,7 @@ use serde_json::json;
 
 use crate::validation::chart::lines_chart;
 use crate::validation::reference::{Series, read_csv};
-use crate::validation_run::{Resume, run_case, write_metrics};
+use crate::validation_run::{Resume, run_case_sampling, write_metrics};
 
 /// The case, embedded so that validation runs from any directory.
 pub const CASE: &str = include_str!("../../../validation/solitary_runup/solitary_runup.yaml");
@@ -192,7 +192,7 @@ fn run_wave(
             sampled[k] = Some([surface(&snap, dp, &grid), surface(&snap, dp, &at_lab[k])]);
         }
     };
-    let (scene, report) = run_case::<2>(RESUME, CASE, FILE, &all, dir, quiet, &mut probe)?;
+    let (scene, report) = run_case_sampling::<2>(RESUME, CASE, FILE, &all, dir, quiet, &mut probe)?;
     let runup_rows = read_csv(&dir.join("gauges").join("runup.csv"))?;
     let shore = runup_rows
         .column("runup_m")

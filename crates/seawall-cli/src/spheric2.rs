@@ -12,9 +12,7 @@ use crate::output::write_json;
 use crate::validation::chart::{Panel, line_panels};
 use crate::validation::metrics::{first_crossing, mean_abs_error, peak, time_average};
 use crate::validation::reference::Series;
-use crate::validation_run::{
-    Resume, gauge_rows, print_verdict, run_case, stopped_run, write_metrics,
-};
+use crate::validation_run::{gauge_rows, print_verdict, run_case, stopped_run, write_metrics};
 
 /// The case, embedded so that validation runs from any directory.
 pub const CASE: &str = include_str!("../../../cases/spheric2_dam_break_3d.yaml");
@@ -347,15 +345,7 @@ pub fn validate(
     }
     sets.extend(overrides.iter().cloned());
     let started = SystemTime::now();
-    let (scene, report) = match run_case::<3>(
-        Resume::Supported,
-        CASE,
-        FILE,
-        &sets,
-        out,
-        quiet,
-        &mut |_| {},
-    ) {
+    let (scene, report) = match run_case::<3>(CASE, FILE, &sets, out, quiet) {
         Ok(run) => run,
         Err(e) => {
             let Some((t_stop, summary)) = stopped_run(out, started) else {

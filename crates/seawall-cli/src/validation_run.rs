@@ -62,8 +62,23 @@ impl Resume {
 
 /// Parse the embedded case `text` (named `file` in errors) with the overrides `sets`,
 /// build it and run it into `out`, continuing from the checkpoint there under `--resume`
-/// where the validation does (`resume`); `probe` sees the simulation after every step.
+/// (for a validation that reads its whole record back from `out`).
 pub fn run_case<const D: usize>(
+    text: &str,
+    file: &str,
+    sets: &[String],
+    out: &Path,
+    quiet: bool,
+) -> Result<(Scene<D>, RunReport), String>
+where
+    Dim<D>: BodyDim<D>,
+{
+    run_case_sampling(Resume::Supported, text, file, sets, out, quiet, &mut |_| {})
+}
+
+/// [`run_case`] for a validation that also samples the run with `probe`, which sees the
+/// simulation after every step, and continues under `--resume` as `resume` says.
+pub fn run_case_sampling<const D: usize>(
     resume: Resume,
     text: &str,
     file: &str,

@@ -9,7 +9,7 @@ use serde_json::json;
 use crate::validation::chart::surge_chart;
 use crate::validation::metrics::mean_abs_rel_error;
 use crate::validation::reference::{Series, read_csv};
-use crate::validation_run::{Resume, print_verdict, run_case, write_metrics};
+use crate::validation_run::{print_verdict, run_case, write_metrics};
 
 /// The case, embedded so that validation runs from any directory.
 pub const CASE: &str = include_str!("../../../validation/wedge_entry_2d/wedge_entry_2d.yaml");
@@ -49,15 +49,7 @@ pub fn validate(
     // The apex starts one dp above the still water; t = 0 of the experiment is the moment it
     // reaches the surface, dp / V0 later.
     sets.push(format!("bodies[0].position=[1.25,{}]", LEVEL + dp));
-    let (_, report) = run_case::<2>(
-        Resume::Supported,
-        CASE,
-        FILE,
-        &sets,
-        out,
-        quiet,
-        &mut |_| {},
-    )?;
+    let (_, report) = run_case::<2>(CASE, FILE, &sets, out, quiet)?;
 
     let body = read_csv(&out.join("bodies").join("wedge.csv"))?;
     let t_sim = body.column("time_s").ok_or("wedge.csv: no time_s column")?;

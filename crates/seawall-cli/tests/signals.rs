@@ -77,6 +77,20 @@ fn ctrl_c(child: &Child) {
     assert!(kill.unwrap().success());
 }
 
+/// Start `cmd`, which writes into `out`, send Ctrl-C once its first checkpoint is
+/// written, and return its exit status and stderr.
+fn ctrl_c_at_the_first_checkpoint(mut cmd: Command, out: &Path) -> (Option<i32>, String) {
+    let mut child = cmd.spawn().unwrap();
+    while !out.join("checkpoint").exists() {
+        assert!(child.try_wait().unwrap().is_none(), "the run ended first");
+        sleep(Duration::from_millis(5));
+    }
+    ctrl_c(&child);
+    let stopped = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&stopped.stderr).into_owned();
+    (stopped.status.code(), stderr)
+}
+
 #[test]
 fn ctrl_c_writes_a_checkpoint_and_the_run_continues_from_it() {
     let dir = tempfile::tempdir().unwrap();
@@ -133,19 +147,12 @@ fn ctrl_c_during_the_relaxation_writes_a_checkpoint_that_continues_it_exactly() 
     assert!(run(&["run", "--out", straight_out]).success());
 
     let out = split.path().to_str().unwrap();
-    let mut child = seawall_with(&["run", "--out", out], &RELAXED)
-        .spawn()
-        .unwrap();
     // The first checkpoint is the relaxation's, at its step 200 of 3 280.
-    let checkpoint = split.path().join("checkpoint");
-    while !checkpoint.exists() {
-        assert!(child.try_wait().unwrap().is_none(), "the run ended first");
-        sleep(Duration::from_millis(5));
-    }
-    ctrl_c(&child);
-    let stopped = child.wait_with_output().unwrap();
-    let stderr = String::from_utf8_lossy(&stopped.stderr);
-    assert_eq!(stopped.status.code(), Some(130), "{stderr}");
+    let (code, stderr) = ctrl_c_at_the_first_checkpoint(
+        seawall_with(&["run", "--out", out], &RELAXED),
+        split.path(),
+    );
+    assert_eq!(code, Some(130), "{stderr}");
     assert!(
         stderr.contains("during the relaxation") && stderr.contains("--restart"),
         "{stderr}"
@@ -164,22 +171,11 @@ fn ctrl_c_during_the_relaxation_writes_a_checkpoint_that_continues_it_exactly() 
     );
 }
 
-/// Start `seawall validate` with `args`, send Ctrl-C once its first checkpoint is written,
-/// and return its exit status and stderr.
+/// Start `seawall validate` with `args` into `out`, Ctrl-C at its first checkpoint.
 fn validate_until_the_first_checkpoint(args: &[&str], out: &Path) -> (Option<i32>, String) {
-    let mut child = seawall_with(&["validate"], args)
-        .arg("--out")
-        .arg(out)
-        .spawn()
-        .unwrap();
-    while !out.join("checkpoint").exists() {
-        assert!(child.try_wait().unwrap().is_none(), "the run ended first");
-        sleep(Duration::from_millis(5));
-    }
-    ctrl_c(&child);
-    let stopped = child.wait_with_output().unwrap();
-    let stderr = String::from_utf8_lossy(&stopped.stderr).into_owned();
-    (stopped.status.code(), stderr)
+    let mut cmd = seawall_with(&["validate"], args);
+    cmd.arg("--out").arg(out);
+    ctrl_c_at_the_first_checkpoint(cmd, out)
 }
 
 #[test]

@@ -159,11 +159,13 @@ impl<const D: usize> WallParticles<D> {
         self.x.is_empty()
     }
 
-    /// The first fluid particle closer than `dp / 2` to a wall particle, with that wall
-    /// particle's position: the walls fill space the fluid occupies.
-    pub fn first_overlap(&self, x: &[Vector<D>], dp: f64) -> Option<(usize, Vector<D>)> {
+    /// The first of the fluid positions `x` closer than `dp / 2` to a wall particle, with that
+    /// wall particle's position: the walls fill space the fluid occupies. (`x` as the scene
+    /// holds them, so that the check needs no copy of them.)
+    pub fn first_overlap(&self, x: &[[f64; D]], dp: f64) -> Option<(usize, Vector<D>)> {
         let r2 = 0.25 * dp * dp * (1.0 - 1e-9);
         x.par_iter().enumerate().find_map_first(|(a, xa)| {
+            let xa = &Vector::<D>::from(*xa);
             let mut hit = None;
             self.grid.for_each_range(xa, |range| {
                 for w in range {

@@ -176,7 +176,7 @@ where
     let p = &scene.params;
     let walls = Walls::<D>::new(&specs, &scene.boundary, p, scene.mass).map_err(RunError::Setup)?;
     if let Some(wp) = &walls.wall_particles
-        && let Some((i, w)) = wp.first_overlap(&positions_of(scene), p.dp)
+        && let Some((i, w)) = wp.first_overlap(&scene.positions, p.dp)
     {
         return Err(RunError::Setup(format!(
             "walls: the `adami` wall particles fill space the fluid occupies: fluid particle \

@@ -111,7 +111,12 @@ fn validation_cases_load_and_build() {
         .filter(|p| p.is_dir())
         .collect();
     dirs.sort();
-    let files: Vec<PathBuf> = dirs.iter().flat_map(|d| yaml_files(d)).collect();
+    // Every YAML file there is a case but each folder's `validation.yaml`, its spec.
+    let files: Vec<PathBuf> = dirs
+        .iter()
+        .flat_map(|d| yaml_files(d))
+        .filter(|p| !p.ends_with("validation.yaml"))
+        .collect();
     assert!(
         files.len() >= 7,
         "expected the validation cases, found {files:?}"

@@ -5,7 +5,7 @@
 use std::fs;
 use std::path::Path;
 
-use seawall_cli::run::{RunError, RunOptions, RunReport, run};
+use seawall_run::{RunError, RunOptions, RunReport, run_scene};
 
 /// The rows of `dir/diagnostics.csv` as (header, numbers).
 fn read(dir: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
@@ -47,12 +47,10 @@ fn try_run_2d(text: &str) -> (tempfile::TempDir, Result<RunReport, RunError>) {
     let dir = tempfile::tempdir().unwrap();
     fs::write(dir.path().join("diagnostics.csv"), "stale\n").unwrap();
     let opts = RunOptions {
-        out: dir.path().to_path_buf(),
-        max_steps: None,
         quiet: true,
-        restart: false,
+        ..RunOptions::new(dir.path())
     };
-    let result = run(&mut scene.clone(), &opts, &mut |_| {});
+    let result = run_scene(&mut scene.clone(), &opts, &mut |_| {});
     (dir, result)
 }
 

@@ -4,7 +4,7 @@
 use std::fs;
 use std::path::Path;
 
-use seawall_cli::run::{RunOptions, RunReport, run};
+use seawall_run::{RunOptions, RunReport, run_scene};
 
 /// 0.4 m x 0.2 m of water in a 0.4 m x 0.3 m tank at dp = 0.01 (800 particles), settled by
 /// the default relaxation (10 H/c0), then run for 0.06 s (about 340 steps) with gauges
@@ -66,12 +66,10 @@ fn run_2d(text: &str, name: &str) -> (tempfile::TempDir, RunReport) {
     )
     .unwrap();
     let opts = RunOptions {
-        out: dir.path().to_path_buf(),
-        max_steps: None,
         quiet: true,
-        restart: false,
+        ..RunOptions::new(dir.path())
     };
-    let report = run(&mut scene.clone(), &opts, &mut |_| {}).unwrap();
+    let report = run_scene(&mut scene.clone(), &opts, &mut |_| {}).unwrap();
     assert!(
         !dir.path().join("gauges").join("old.csv").exists(),
         "a new run leaves an earlier run's gauge file behind"
@@ -144,13 +142,11 @@ fn density_diffusion_with_the_hydrostatic_correction_keeps_a_tank_at_rest() {
             .unwrap();
         let dir = tempfile::tempdir().unwrap();
         let opts = RunOptions {
-            out: dir.path().to_path_buf(),
-            max_steps: None,
             quiet: true,
-            restart: false,
+            ..RunOptions::new(dir.path())
         };
         let mut max = 0.0f64;
-        run(&mut scene.clone(), &opts, &mut |sim| {
+        run_scene(&mut scene.clone(), &opts, &mut |sim| {
             for v in &sim.particles.v {
                 max = max.max(v.norm());
             }

@@ -4,7 +4,7 @@
 use std::fs;
 use std::path::Path;
 
-use seawall_cli::run::{RunError, RunOptions, run};
+use seawall_run::{RunError, RunOptions, run_scene};
 use seawall_tests::repo_root;
 
 /// The case file `dir/name` of the repository, with `sets` applied.
@@ -21,17 +21,15 @@ fn case(name: &str, sets: &[&str]) -> seawall_case::Case {
 
 fn options(dir: &Path) -> RunOptions {
     RunOptions {
-        out: dir.to_path_buf(),
-        max_steps: None,
         quiet: true,
-        restart: false,
+        ..RunOptions::new(dir)
     }
 }
 
 /// The error a run of `scene` is refused with (into a fresh directory).
 fn refusal(scene: &seawall_case::Scene<2>) -> String {
     let dir = tempfile::tempdir().unwrap();
-    run(&mut scene.clone(), &options(dir.path()), &mut |_| {})
+    run_scene(&mut scene.clone(), &options(dir.path()), &mut |_| {})
         .expect_err("refused")
         .to_string()
 }
@@ -50,7 +48,7 @@ fn dam_break_2d_runs_to_the_end_and_no_particle_leaves_the_tank() {
     let out = tempfile::tempdir().unwrap();
     let opts = options(out.path());
     let mut lowest = f64::INFINITY;
-    let report = run(&mut scene.clone(), &opts, &mut |sim| {
+    let report = run_scene(&mut scene.clone(), &opts, &mut |sim| {
         lowest = sim.particles.x.iter().map(|x| x[1]).fold(lowest, f64::min);
     })
     .expect("the coarse dam break runs");
@@ -97,7 +95,7 @@ fn dam_break_2d_with_adami_walls_runs_to_the_end_inside_the_tank() {
     .build::<2>()
     .unwrap();
     let out = tempfile::tempdir().unwrap();
-    let report = run(&mut scene.clone(), &options(out.path()), &mut |_| {}).expect("it runs");
+    let report = run_scene(&mut scene.clone(), &options(out.path()), &mut |_| {}).expect("it runs");
     assert!((report.simulated_time - scene.end_time).abs() < 1e-12);
     assert_eq!(report.escaped_particles, 0);
     assert_eq!(summary(out.path())["status"], "finished");
@@ -110,7 +108,7 @@ fn dam_break_3d_runs() {
         .unwrap();
     let out = tempfile::tempdir().unwrap();
     let opts = options(out.path());
-    let report = run(&mut scene.clone(), &opts, &mut |_| {}).expect("the 3D dam break runs");
+    let report = run_scene(&mut scene.clone(), &opts, &mut |_| {}).expect("the 3D dam break runs");
     assert!(report.particles > 100 && report.steps > 10);
     assert_eq!(report.escaped_particles, 0);
     assert_eq!(summary(out.path())["dimension"], 3);
@@ -127,7 +125,7 @@ fn a_diverging_run_names_particle_step_and_criterion_and_keeps_the_last_good_fra
     .unwrap();
     let out = tempfile::tempdir().unwrap();
     let opts = options(out.path());
-    let err = match run(&mut scene.clone(), &opts, &mut |_| {}) {
+    let err = match run_scene(&mut scene.clone(), &opts, &mut |_| {}) {
         Err(RunError::Diverged(e)) | Err(RunError::Relaxation(e)) => e,
         other => panic!("expected a divergence, got {other:?}"),
     };
@@ -158,7 +156,7 @@ fn a_run_that_stops_writes_the_state_before_the_failed_step() {
     .build::<2>()
     .unwrap();
     let out = tempfile::tempdir().unwrap();
-    let err = match run(&mut scene.clone(), &options(out.path()), &mut |_| {}) {
+    let err = match run_scene(&mut scene.clone(), &options(out.path()), &mut |_| {}) {
         Err(RunError::Diverged(e)) => e,
         other => panic!("expected a divergence after t = 0, got {other:?}"),
     };
@@ -235,7 +233,7 @@ fn restarted_run_writes_the_same_frames_and_gauges(extra: &[&str]) {
     let sets = [&sets[..], extra].concat();
     let scene = case("dam_break_2d.yaml", &sets).build::<2>().unwrap();
     let (straight, split) = (tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap());
-    let full = run(&mut scene.clone(), &options(straight.path()), &mut |_| {}).unwrap();
+    let full = run_scene(&mut scene.clone(), &options(straight.path()), &mut |_| {}).unwrap();
     assert!(
         full.steps > 120,
         "the test needs more than two checkpoints' worth of steps"
@@ -245,13 +243,13 @@ fn restarted_run_writes_the_same_frames_and_gauges(extra: &[&str]) {
         max_steps: Some(90),
         ..options(split.path())
     };
-    run(&mut scene.clone(), &first, &mut |_| {}).unwrap();
+    run_scene(&mut scene.clone(), &first, &mut |_| {}).unwrap();
     // The checkpoint holds step 60: the restart drops the frames written after it.
     let again = RunOptions {
         restart: true,
         ..options(split.path())
     };
-    let resumed = run(&mut scene.clone(), &again, &mut |_| {}).unwrap();
+    let resumed = run_scene(&mut scene.clone(), &again, &mut |_| {}).unwrap();
 
     assert_eq!(resumed.steps, full.steps);
     assert_eq!(
@@ -297,7 +295,7 @@ fn a_checkpoint_of_another_case_is_refused() {
     ];
     let scene = case("dam_break_2d.yaml", &sets).build::<2>().unwrap();
     let dir = tempfile::tempdir().unwrap();
-    run(&mut scene.clone(), &options(dir.path()), &mut |_| {}).unwrap();
+    run_scene(&mut scene.clone(), &options(dir.path()), &mut |_| {}).unwrap();
     let other = case(
         "dam_break_2d.yaml",
         &["resolution.dp=0.005715", "viscosity.alpha=0.2"],
@@ -308,7 +306,7 @@ fn a_checkpoint_of_another_case_is_refused() {
         restart: true,
         ..options(dir.path())
     };
-    let err = run(&mut other.clone(), &again, &mut |_| {})
+    let err = run_scene(&mut other.clone(), &again, &mut |_| {})
         .expect_err("refused")
         .to_string();
     assert!(
@@ -317,7 +315,7 @@ fn a_checkpoint_of_another_case_is_refused() {
     );
     let bytes = fs::read(dir.path().join("checkpoint")).unwrap();
     fs::write(dir.path().join("checkpoint"), &bytes[..bytes.len() / 2]).unwrap();
-    let err = run(&mut scene.clone(), &again, &mut |_| {})
+    let err = run_scene(&mut scene.clone(), &again, &mut |_| {})
         .expect_err("refused")
         .to_string();
     assert!(err.contains("truncated or corrupt"), "{err}");
@@ -355,7 +353,7 @@ fn threads_write_bit_identical_frames(extra: &[&str]) {
             .num_threads(threads)
             .build()
             .unwrap();
-        pool.install(|| run(&mut scene.clone(), &options(dir.path()), &mut |_| {}))
+        pool.install(|| run_scene(&mut scene.clone(), &options(dir.path()), &mut |_| {}))
             .unwrap();
     }
     let (a, b) = (frames(dirs[0].path()), frames(dirs[1].path()));
@@ -428,7 +426,7 @@ fn a_repulsive_gate_holds_a_column_and_a_wet_bed_apart_with_adami_walls() {
     assert!(column > 0 && column < scene.positions.len());
     let mut settled = None;
     let dir = tempfile::tempdir().unwrap();
-    run(&mut scene.clone(), &options(dir.path()), &mut |sim| {
+    run_scene(&mut scene.clone(), &options(dir.path()), &mut |sim| {
         if settled.is_none() {
             settled = Some((sim.time, sim.particles.x.clone(), sim.particles.id.clone()));
         }
@@ -455,7 +453,7 @@ fn an_output_directory_that_cannot_be_made_is_named() {
     let file = dir.path().join("a_file");
     fs::write(&file, b"not a directory").unwrap();
     let out = file.join("run");
-    let err = run(&mut scene.clone(), &options(&out), &mut |_| {})
+    let err = run_scene(&mut scene.clone(), &options(&out), &mut |_| {})
         .expect_err("refused")
         .to_string();
     assert!(
@@ -483,7 +481,7 @@ fn a_disk_that_fills_up_stops_the_run_naming_the_file() {
     let scene = case("dam_break_2d.yaml", &["resolution.dp=0.005715"])
         .build::<2>()
         .unwrap();
-    let result = run(&mut scene.clone(), &options(&mnt), &mut |_| {});
+    let result = run_scene(&mut scene.clone(), &options(&mnt), &mut |_| {});
     let frames_written = fs::read_dir(mnt.join("frames"))
         .map(|d| d.count())
         .unwrap_or(0);
@@ -503,14 +501,14 @@ fn a_disk_that_fills_up_stops_the_run_naming_the_file() {
 
 #[test]
 fn bench_reports_every_key_with_phases_that_add_up() {
-    let o = seawall_cli::bench::BenchOptions {
+    let o = seawall_run::bench::BenchOptions {
         dimension: 2,
         particles: 800,
         steps: 5,
         kernel: "wendland_c2".into(),
         h_factor: 1.3,
     };
-    let r = seawall_cli::bench::bench(&o).unwrap();
+    let r = seawall_run::bench::bench(&o).unwrap();
     for key in [
         "particles",
         "steps",
@@ -553,7 +551,7 @@ fn a_particle_leaving_the_domain_stops_the_run_with_its_position() {
         .build::<2>()
         .unwrap();
     let dir = tempfile::tempdir().unwrap();
-    let err = match run(&mut scene.clone(), &options(dir.path()), &mut |_| {}) {
+    let err = match run_scene(&mut scene.clone(), &options(dir.path()), &mut |_| {}) {
         Err(RunError::Diverged(e)) => e.to_string(),
         other => panic!("expected the run to stop, got {other:?}"),
     };
@@ -584,19 +582,19 @@ fn bodies_restart_bit_identically_and_do_not_depend_on_threads() {
             .num_threads(threads)
             .build()
             .unwrap();
-        pool.install(|| run(&mut scene.clone(), &options(dir.path()), &mut |_| {}))
+        pool.install(|| run_scene(&mut scene.clone(), &options(dir.path()), &mut |_| {}))
             .unwrap();
     }
     let first = RunOptions {
         max_steps: Some(70),
         ..options(dirs[2].path())
     };
-    run(&mut scene.clone(), &first, &mut |_| {}).unwrap();
+    run_scene(&mut scene.clone(), &first, &mut |_| {}).unwrap();
     let again = RunOptions {
         restart: true,
         ..options(dirs[2].path())
     };
-    run(&mut scene.clone(), &again, &mut |_| {}).unwrap();
+    run_scene(&mut scene.clone(), &again, &mut |_| {}).unwrap();
     let reference = files(&dirs[0].path().join("bodies"));
     // Three bodies: a CSV, a .pvd and a .vtp per frame each.
     assert!(reference.len() > 3 * 3, "{}", reference.len());
@@ -681,7 +679,7 @@ fn a_solitary_wave_paddle_makes_a_wave_of_its_height() {
     // = 1.53 m/s: it passes the gauge at x = 0.6 m at t = 1.63 s.
     let scene = good_case("wave_flume_2d.yaml", &[]).build::<2>().unwrap();
     let dir = tempfile::tempdir().unwrap();
-    run(&mut scene.clone(), &options(dir.path()), &mut |_| {}).unwrap();
+    run_scene(&mut scene.clone(), &options(dir.path()), &mut |_| {}).unwrap();
     let csv = fs::read_to_string(dir.path().join("gauges/eta.csv")).unwrap();
     let rows: Vec<(f64, f64)> = csv
         .lines()
@@ -727,7 +725,7 @@ fn thrown_blob(velocity: [f64; 2], extra: &str) -> seawall_case::Scene<2> {
 
 /// The run's error message, or a panic if it did not stop for a divergence.
 fn divergence(scene: &seawall_case::Scene<2>, dir: &Path) -> String {
-    match run(&mut scene.clone(), &options(dir), &mut |_| {}) {
+    match run_scene(&mut scene.clone(), &options(dir), &mut |_| {}) {
         Err(RunError::Diverged(e)) => e.to_string(),
         other => panic!("expected the run to stop, got {other:?}"),
     }
@@ -774,9 +772,9 @@ fn a_body_carves_its_own_cells_out_of_the_fill_symmetrically() {
         .unwrap()
         .build::<2>()
         .unwrap();
-    let boundary = seawall_cli::run::boundary_of(&scene, &[]).unwrap();
+    let boundary = seawall_run::assemble::boundary_of(&scene, &[]).unwrap();
     let mut carved = scene.clone();
-    seawall_cli::run::carve(&mut carved, &boundary);
+    seawall_run::assemble::carve(&mut carved, &boundary);
     assert_eq!(scene.positions.len() - carved.positions.len(), 10 * 5);
     let key = |p: &[f64; 2]| ((p[0] * 1e3).round() as i64, (p[1] * 1e3).round() as i64);
     let left: std::collections::BTreeSet<_> = carved.positions.iter().map(key).collect();
@@ -786,4 +784,26 @@ fn a_body_carves_its_own_cells_out_of_the_fill_symmetrically() {
         .map(|p| key(&[0.4 - p[0], p[1]]))
         .collect();
     assert_eq!(left, mirrored);
+}
+
+#[test]
+fn a_new_run_into_a_run_directory_is_refused_unless_overwriting() {
+    let scene = case(
+        "dam_break_2d.yaml",
+        &["resolution.dp=0.005715", "time.end=0.01"],
+    )
+    .build::<2>()
+    .unwrap();
+    let out = tempfile::tempdir().unwrap();
+    run_scene(&mut scene.clone(), &options(out.path()), &mut |_| {}).unwrap();
+    let again = run_scene(&mut scene.clone(), &options(out.path()), &mut |_| {});
+    assert!(
+        matches!(&again, Err(RunError::Exists(d)) if d == out.path()),
+        "{again:?}"
+    );
+    let overwrite = RunOptions {
+        overwrite: true,
+        ..options(out.path())
+    };
+    run_scene(&mut scene.clone(), &overwrite, &mut |_| {}).unwrap();
 }

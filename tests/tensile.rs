@@ -1,8 +1,8 @@
 //! The tensile instability and Monaghan's (2000) artificial stress against it: the
 //! expanding patch of `seawall validate stability`'s study 7
-//! (`seawall_cli::stability::tensile`) clumps without the artificial stress and not with it.
+//! (`seawall_validate::stability::tensile`) clumps without the artificial stress and not with it.
 
-use seawall_cli::stability::tensile::patch_clumping;
+use seawall_validate::stability::tensile::patch_clumping;
 
 #[test]
 fn particles_under_tension_clump_without_the_artificial_stress_and_not_with_it() {

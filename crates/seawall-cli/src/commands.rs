@@ -1,5 +1,4 @@
 //! The `run` and `check` commands on a loaded case: what they print and their exit status.
-//! They are not generic, so that the binary does not compile the run loop again.
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -9,15 +8,13 @@ use seawall_boundary::{BodyDim, Dim};
 use seawall_case::{Case, CaseError};
 use seawall_fluid::Simulation;
 
-use crate::run::{self, RunError, RunOptions, particles_of, walls_of};
+use seawall_run::assemble::{boundary_of, carve, particles_of, walls_of};
+use seawall_run::{RunError, RunOptions, RunReport};
 
 /// `seawall run`: run `case` into `opts.out`; exit status 0 when it ran to its end time, 1
 /// when it diverged or could not write its output, 2 on a case error, 130 after Ctrl-C.
 pub fn run_case(case: &Case, opts: &RunOptions) -> ExitCode {
-    match case.dimension() {
-        2 => run_dim::<2>(case, opts),
-        _ => run_dim::<3>(case, opts),
-    }
+    report_run(case.name(), opts, seawall_run::run_case(case, opts))
 }
 
 /// `seawall check`: print the scene `case` builds, with every default applied, and what
@@ -35,19 +32,13 @@ pub fn case_error(e: &CaseError) -> ExitCode {
     ExitCode::from(2)
 }
 
-fn run_dim<const D: usize>(case: &Case, opts: &RunOptions) -> ExitCode
-where
-    Dim<D>: BodyDim<D>,
-{
-    let mut scene = match case.build::<D>() {
-        Ok(s) => s,
-        Err(e) => return case_error(&e),
-    };
-    match run::run(&mut scene, opts, &mut |_| {}) {
+/// Print what a run of the case `name` did, or why it stopped; its exit status.
+fn report_run(name: &str, opts: &RunOptions, result: Result<RunReport, RunError>) -> ExitCode {
+    match result {
         Ok(r) => {
             println!(
                 "{}: {} particles ({} boundary), {} steps to t = {:.4} s in {:.2} s ({:.3e} particle-steps/s), output {:.2} s",
-                scene.name,
+                name,
                 r.particles,
                 r.boundary_particles,
                 r.steps,
@@ -68,10 +59,15 @@ where
         Err(e @ RunError::Interrupted { .. }) => {
             eprintln!("{e}");
             eprintln!(
-                "continue with: seawall run CASE --restart {}",
+                "continue with: seawall run --restart {}",
                 opts.out.display()
             );
             ExitCode::from(130)
+        }
+        Err(RunError::Case(e)) => case_error(&e),
+        Err(e @ RunError::Exists(_)) => {
+            eprintln!("error: {e}");
+            ExitCode::from(2)
         }
         Err(RunError::Diverged(e)) => {
             eprintln!("error: run diverged: {e}");
@@ -106,7 +102,7 @@ where
         Ok(s) => s,
         Err(e) => return case_error(&e),
     };
-    let built = walls_of(&scene).and_then(|_| run::boundary_of(&scene, &[]));
+    let built = walls_of(&scene).and_then(|_| boundary_of(&scene, &[]));
     let mut boundary = match built {
         Ok(b) => b,
         Err(e) => {
@@ -114,12 +110,12 @@ where
             return ExitCode::from(2);
         }
     };
-    run::carve(&mut scene, &boundary);
+    carve(&mut scene, &boundary);
     let p = &scene.params;
     let mut sim = Simulation::new(p.clone(), particles_of(&scene));
     sim.initialise(&mut boundary);
     let n = scene.positions.len();
-    let bytes = crate::records::particles_estimate(&scene, (n, boundary.len()));
+    let bytes = seawall_run::records::particles_estimate(&scene, (n, boundary.len()));
     println!("case: {} ({}D)", scene.name, D);
     println!("fluid particles: {n}");
     println!("boundary particles: {}", boundary.len());
@@ -220,7 +216,7 @@ where
     println!(
         "memory estimate: {:.1} MiB (the gauges' and diagnostics' rows of one output \
          interval included)",
-        mib(crate::records::estimate(&scene, bytes))
+        mib(seawall_run::records::estimate(&scene, bytes))
     );
     for g in &scene.gauges {
         match &g.kind {
@@ -233,7 +229,7 @@ where
             kind => println!("gauge {}: {kind:?}, every {} s", g.name, g.interval),
         }
     }
-    for w in crate::advice::warnings(&scene) {
+    for w in seawall_run::advice::warnings(&scene) {
         println!("warning: {w}");
     }
     if !scene.defaults_applied.is_empty() {
@@ -243,7 +239,7 @@ where
         }
     }
     if opts.costs {
-        let costs = crate::costs::measure(&scene, &mut boundary, COST_BUDGET_S);
+        let costs = seawall_run::costs::measure(&scene, &mut boundary, COST_BUDGET_S);
         for line in costs.lines() {
             println!("cost: {line}");
         }
@@ -270,7 +266,7 @@ where
             );
             return ExitCode::from(2);
         };
-        match crate::sweep::suggestion(&file, *target) {
+        match seawall_validate::sweep::suggestion(&file, *target) {
             Ok(text) => println!("{text}"),
             Err(e) => {
                 eprintln!("error: {}: {e}", file.display());

@@ -5,13 +5,14 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
-use seawall_cli::active_wait::ActiveWait;
-use seawall_cli::commands::{self, CheckOptions};
-use seawall_cli::run::{self, RunOptions};
-use seawall_cli::{
-    box_drop, box_impact, dam_break, floating_box, lobovsky, solitary_runup, spheric2, stability,
-    wedge_entry,
-};
+mod commands;
+
+use commands::CheckOptions;
+use seawall_run::active_wait::ActiveWait;
+use seawall_run::embedded::{DAM_BREAK_2D, DAM_BREAK_2D_FILE};
+use seawall_run::invocation::Invocation;
+use seawall_run::{Interrupt, RunOptions};
+use seawall_validate::runner::Control;
 
 /// Fast weakly-compressible SPH for free-surface and coastal engineering.
 #[derive(Parser)]
@@ -25,7 +26,7 @@ struct Cli {
 enum Command {
     /// Run a case (with no CASE, the embedded 2D dam break).
     Run {
-        /// The case file (YAML).
+        /// The case file (YAML); with `--restart`, the one the run was started with.
         case: Option<PathBuf>,
         /// Run directory [default: runs/<case name>].
         #[arg(long)]
@@ -42,9 +43,13 @@ enum Command {
         /// No progress bar.
         #[arg(long)]
         quiet: bool,
-        /// Continue the run in DIR from its checkpoint (DIR is also the run directory).
+        /// Continue the run in DIR from its checkpoint (DIR is also the run directory),
+        /// with the case file and `--set` overrides it was started with unless given again.
         #[arg(long, value_name = "DIR", conflicts_with = "out")]
         restart: Option<PathBuf>,
+        /// Start a new run even where the run directory holds one.
+        #[arg(long, conflicts_with = "restart")]
+        overwrite: bool,
     },
     /// Print the scene a case builds, with every default applied.
     Check {
@@ -88,11 +93,13 @@ enum Command {
     },
     /// Run a validation case and compare with experiment (`dam_break_2d`, `wedge_entry_2d`,
     /// `floating_box_2d`, `box_drop_2d`, `box_drop_3d`, `box_impact_3d`, `lobovsky_2d`,
-    /// `solitary_runup`, `spheric2`), or push every method to where it breaks (`stability`).
+    /// `solitary_runup`, `spheric2`), push every method to where it breaks (`stability`),
+    /// or run them all and write one report (`all`: `report.md`, `report.html`).
     Validate {
-        /// The validation case.
+        /// The validation case, `stability` or `all`.
         name: String,
-        /// Output directory [default: runs/validate/<name>].
+        /// Output directory [default: runs/validate/<name>; with `all`, each validation in
+        /// a directory of its own under it].
         #[arg(long)]
         out: Option<PathBuf>,
         /// Coarse resolution, for a quick check (CI).
@@ -150,9 +157,9 @@ enum Command {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    if let Err(e) =
-        ctrlc::set_handler(|| run::INTERRUPTED.store(true, std::sync::atomic::Ordering::Relaxed))
-    {
+    let interrupt = Interrupt::new();
+    let on_signal = interrupt.clone();
+    if let Err(e) = ctrlc::set_handler(move || on_signal.trigger()) {
         eprintln!("warning: Ctrl-C will not write a checkpoint: {e}");
     }
     let threads = match &cli.command {
@@ -176,7 +183,7 @@ fn main() -> ExitCode {
     match builder.build() {
         Ok(pool) => pool.install(|| {
             let _polling = steps.then(ActiveWait::start);
-            command(cli.command)
+            command(cli.command, &interrupt)
         }),
         Err(e) => {
             eprintln!("error: could not start {threads:?} threads: {e}");
@@ -185,7 +192,7 @@ fn main() -> ExitCode {
     }
 }
 
-fn command(command: Command) -> ExitCode {
+fn command(command: Command, interrupt: &Interrupt) -> ExitCode {
     match command {
         Command::Bench {
             dimension,
@@ -195,14 +202,14 @@ fn command(command: Command) -> ExitCode {
             kernel,
             h_factor,
         } => {
-            let o = seawall_cli::bench::BenchOptions {
+            let o = seawall_run::bench::BenchOptions {
                 dimension: dimension.into(),
                 particles,
                 steps,
                 kernel,
                 h_factor,
             };
-            match seawall_cli::bench::bench(&o) {
+            match seawall_run::bench::bench(&o) {
                 Ok(report) => {
                     println!(
                         "{}",
@@ -224,26 +231,40 @@ fn command(command: Command) -> ExitCode {
             max_steps,
             quiet,
             restart,
+            overwrite,
         } => {
+            let (case, set) = match &restart {
+                Some(dir) => match restart_invocation(dir, case, set) {
+                    Ok(c) => c,
+                    Err(e) => {
+                        eprintln!("error: {e}");
+                        return ExitCode::from(2);
+                    }
+                },
+                None => (case, set),
+            };
             let loaded = match &case {
                 Some(path) => seawall_case::load(path, &set),
-                None => seawall_case::parse_str(dam_break::CASE, "<embedded dam_break_2d>", &set),
+                None => seawall_case::parse_str(DAM_BREAK_2D, DAM_BREAK_2D_FILE, &set),
             };
-            let case = match loaded {
+            let loaded_case = match loaded {
                 Ok(c) => c,
                 Err(e) => return commands::case_error(&e),
             };
             let restarting = restart.is_some();
             let out = restart
                 .or(out)
-                .unwrap_or_else(|| Path::new("runs").join(case.name()));
+                .unwrap_or_else(|| Path::new("runs").join(loaded_case.name()));
             let opts = RunOptions {
-                out,
                 max_steps,
                 quiet,
                 restart: restarting,
+                interrupt: interrupt.clone(),
+                overwrite,
+                invocation: Some(Invocation::new(case.as_deref(), &set)),
+                ..RunOptions::new(out)
             };
-            commands::run_case(&case, &opts)
+            commands::run_case(&loaded_case, &opts)
         }
         Command::Check {
             case,
@@ -271,30 +292,20 @@ fn command(command: Command) -> ExitCode {
             quiet,
             resume,
         } => {
-            seawall_cli::validation_run::RESUME.store(resume, std::sync::atomic::Ordering::Relaxed);
             let out = out.unwrap_or_else(|| Path::new("runs").join("validate").join(&name));
-            let result = match name.as_str() {
-                "dam_break_2d" => dam_break::validate(&out, quick, &set, quiet),
-                "wedge_entry_2d" => wedge_entry::validate(&out, quick, &set, quiet),
-                "floating_box_2d" => floating_box::validate(&out, quick, &set, quiet),
-                "box_drop_2d" => box_drop::validate(&out, quick, &set, quiet),
-                "box_drop_3d" => box_drop::validate_3d(&out, quick, &set, quiet),
-                "box_impact_3d" => box_impact::validate(&out, quick, &set, quiet),
-                "lobovsky_2d" => lobovsky::validate(&out, quick, &set, quiet),
-                "solitary_runup" => solitary_runup::validate(&out, quick, &set, quiet),
-                "spheric2" => spheric2::validate(&out, quick, &set, quiet),
-                "stability" => stability::validate(&out, quick, &set),
-                other => Err(format!(
-                    "unknown validation case `{other}`; known: {}, stability",
-                    seawall_cli::sweep::validation_names()
-                )),
+            let ctl = Control {
+                quiet,
+                resume,
+                interrupt: interrupt.clone(),
             };
+            if name == "all" {
+                return validate_all(&out, quick, &set, &ctl);
+            }
+            let result = seawall_validate::registry::run(&name, &out, quick, &set, &ctl);
             match result {
                 Ok(true) => ExitCode::SUCCESS,
                 Ok(false) => ExitCode::from(1),
-                Err(e)
-                    if seawall_cli::run::INTERRUPTED.load(std::sync::atomic::Ordering::Relaxed) =>
-                {
+                Err(e) if interrupt.is_triggered() => {
                     eprintln!("{e}");
                     ExitCode::from(130)
                 }
@@ -312,7 +323,54 @@ fn command(command: Command) -> ExitCode {
             jobs,
             threads,
             target_error,
-        } => sweep_command(&case, &vary, quick, out, jobs, threads, target_error),
+        } => sweep_command(
+            &case,
+            &vary,
+            quick,
+            out,
+            (jobs, threads),
+            target_error,
+            interrupt,
+        ),
+    }
+}
+
+/// The case file and overrides of a restart of the run in `dir`: those given, else those
+/// the run was started with (`DIR/invocation.json`), else the embedded default case.
+fn restart_invocation(
+    dir: &Path,
+    case: Option<PathBuf>,
+    set: Vec<String>,
+) -> Result<(Option<PathBuf>, Vec<String>), String> {
+    let recorded = Invocation::read(dir)?;
+    let (stored_case, stored_set) =
+        recorded.map_or((None, Vec::new()), |r| (r.case_file, r.overrides));
+    let set = if set.is_empty() { stored_set } else { set };
+    Ok((case.or(stored_case), set))
+}
+
+/// `seawall validate all`: every validation into `out/<name>/`, then `out/report.md` and
+/// `out/report.html`; exit status 0 when all met what was asked of them, 1 when any missed
+/// it, 2 when any could not run, 130 after Ctrl-C.
+fn validate_all(out: &Path, quick: bool, sets: &[String], ctl: &Control) -> ExitCode {
+    use seawall_validate::report::run_all;
+    match run_all(out, quick, sets, ctl) {
+        Ok(report) => {
+            for row in &report.rows {
+                println!("{}: {}", row.name, row.verdict.word());
+            }
+            println!("wrote {}", out.join("report.md").display());
+            println!("wrote {}", out.join("report.html").display());
+            ExitCode::from(report.status())
+        }
+        Err(e) if ctl.interrupt.is_triggered() => {
+            eprintln!("{e}");
+            ExitCode::from(130)
+        }
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::from(2)
+        }
     }
 }
 
@@ -324,11 +382,11 @@ fn sweep_command(
     vary: &[String],
     quick: bool,
     out: Option<PathBuf>,
-    jobs: u64,
-    threads: Option<u64>,
+    (jobs, threads): (u64, Option<u64>),
     target_error: Option<f64>,
+    interrupt: &Interrupt,
 ) -> ExitCode {
-    use seawall_cli::sweep::{Ended, SweepOptions, Target, parse_vary, sweep};
+    use seawall_validate::sweep::{Ended, SweepOptions, Target, parse_vary, sweep};
     let run = || -> Result<Ended, String> {
         let target = Target::parse(case)?;
         let varies = vary
@@ -357,6 +415,7 @@ fn sweep_command(
             jobs,
             threads,
             target_error,
+            interrupt: interrupt.clone(),
         };
         sweep(&opts, &exe)
     };

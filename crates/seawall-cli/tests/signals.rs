@@ -134,7 +134,7 @@ fn sigkill_mid_run_loses_only_work_since_the_checkpoint() {
     if killed.path().join("checkpoint").exists() {
         assert!(run_to_end(&["run", "--restart", out]).success());
     } else {
-        assert!(run_to_end(&["run", "--out", out]).success());
+        assert!(run_to_end(&["run", "--out", out, "--overwrite"]).success());
     }
     assert_eq!(listed_frames(killed.path()), listed_frames(straight.path()));
 }

@@ -10,6 +10,6 @@ if [ ! -x "$venv/bin/python" ]; then
     python3 -m venv "$venv"
 fi
 "$venv/bin/pip" install --quiet --disable-pip-version-check "pysph==1.0b2" vtk
-(cd "$root" && cargo build --release --quiet -p seawall)
+(cd "$root" && cargo build --release --quiet -p seawall-cli)
 cd "$root"
 "$venv/bin/python" "$here/compare.py" "$@"

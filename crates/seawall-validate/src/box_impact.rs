@@ -1,0 +1,162 @@
+//! `seawall validate box_impact_3d`: the streamwise force of the Yeh & Petroff dam-break
+//! flow on a square column, in 3D, against the measured record. See
+//! `validation/box_impact_3d/README.md`.
+
+use std::path::Path;
+
+use serde_json::json;
+
+use crate::chart::{Panel, line_panels};
+use crate::metrics::{first_crossing, peak, time_average};
+use crate::reference::{Series, read_csv};
+use crate::runner::{Control, print_verdict, run_case, write_metrics};
+
+/// The case, embedded so that validation runs from any directory.
+pub const CASE: &str = include_str!("../../../validation/box_impact_3d/box_impact_3d.yaml");
+/// The case file's path in the repository (the label of its errors; its geometry files
+/// are read relative to it).
+pub const FILE: &str = "validation/box_impact_3d/box_impact_3d.yaml";
+const REFERENCE: &str = include_str!("../../../validation/box_impact_3d/yeh_petroff_3d_force.csv");
+const REFERENCE_FILE: &str = "yeh_petroff_3d_force.csv";
+
+/// Targets: the peak force's relative error and its time's error \[s\].
+const TOLERANCE_PEAK: f64 = 0.20;
+const TOLERANCE_PEAK_TIME: f64 = 0.05;
+/// The window of the reported mean force \[s\].
+const MEAN_WINDOW: (f64, f64) = (0.8, 1.2);
+/// The force at which the surge counts as arrived \[N\] (reported).
+const ARRIVAL_FORCE: f64 = 5.0;
+/// The quick (CI) mode: dp = 0.02 m (about 9 000 particles) up to t = 0.6 s, past the
+/// peak, with a dry bed (one layer of 2 cm would be twice the wet bed's depth).
+const QUICK: [&str; 3] = [
+    "resolution.dp=0.02",
+    "time.end=0.6",
+    "fluid_regions=[{shape: box, min: [0, 0, 0], max: [0.4, 0.61, 0.3]}]",
+];
+
+/// The figures of one force record `(t, F)`: its peak and time, the mean over
+/// [`MEAN_WINDOW`], and its arrival, each up to `t_end`.
+fn figures(pts: &[(f64, f64)], t_end: f64) -> serde_json::Value {
+    let p = peak(pts, t_end);
+    json!({
+        "peak_n": p.map(|p| p.1),
+        "peak_time_s": p.map(|p| p.0),
+        "mean_n": time_average(pts, MEAN_WINDOW.0, MEAN_WINDOW.1),
+        "arrival_s": first_crossing(pts, ARRIVAL_FORCE),
+    })
+}
+
+/// Run the validation into `out`; returns whether the peak force and its time meet their
+/// targets and no particle leaves the tank.
+pub fn validate(
+    out: &Path,
+    quick: bool,
+    overrides: &[String],
+    ctl: &Control,
+) -> Result<bool, String> {
+    let mut sets: Vec<String> = Vec::new();
+    if quick {
+        sets.extend(QUICK.iter().map(|s| s.to_string()));
+    }
+    sets.extend(overrides.iter().cloned());
+    let (scene, report) = run_case::<3>(CASE, FILE, &sets, out, ctl)?;
+    let t_end = scene.end_time;
+    let sim = read_csv(&out.join("gauges").join("F.csv"))?
+        .pairs("time_s", "fx_n")
+        .ok_or("gauges/F.csv: no time_s, fx_n columns")?;
+    let reference = Series::parse("yeh_petroff", REFERENCE, REFERENCE_FILE)?
+        .pairs("t [s]", "F [N]")
+        .ok_or(format!("{REFERENCE_FILE}: no `t [s]`, `F [N]` columns"))?;
+    let (sim_peak, ref_peak) = (peak(&sim, t_end), peak(&reference, t_end));
+    let (Some((ts, fs)), Some((tr, fr))) = (sim_peak, ref_peak) else {
+        return Err("no force record to compare".into());
+    };
+    let peak_error = (fs - fr) / fr;
+    let time_error = ts - tr;
+    let passed = peak_error.abs() <= TOLERANCE_PEAK
+        && time_error.abs() <= TOLERANCE_PEAK_TIME
+        && report.escaped_particles == 0;
+    let resolution = format!("dp = {} m", scene.params.dp);
+    let sim_label = format!("seawall, {resolution}");
+    line_panels(
+        &out.join("force.svg"),
+        &format!(
+            "Yeh & Petroff column: streamwise force, peak {:+.1} %, its time {:+.3} s",
+            peak_error * 100.0,
+            time_error
+        ),
+        "t [s]",
+        (0.0, t_end),
+        &[Panel {
+            y_label: "F_x [N]",
+            curves: vec![
+                (sim_label.as_str(), sim.as_slice()),
+                (
+                    "experiment (digitized, Raad & Bidoae 2005)",
+                    reference.as_slice(),
+                ),
+            ],
+        }],
+    )?;
+    let metrics = json!({
+        "case": "box_impact_3d",
+        "metric": "peak streamwise force on the column and its time against the digitized record; mean over 0.8-1.2 s and first time above 5 N reported",
+        "resolution": resolution,
+        "dp_m": scene.params.dp,
+        "seawall": figures(&sim, t_end),
+        "experiment": figures(&reference, t_end),
+        "peak_error": peak_error,
+        "peak_time_error_s": time_error,
+        "tolerance_peak": TOLERANCE_PEAK,
+        "tolerance_peak_time_s": TOLERANCE_PEAK_TIME,
+        "passed": passed,
+    });
+    write_metrics(out, "box_impact_3d", &resolution, metrics.clone(), &report)?;
+    let num = |v: &serde_json::Value| v.as_f64().map_or("-".into(), |v| format!("{v:.3}"));
+    println!(
+        "  peak force {fs:.2} N at {ts:.3} s against {fr:.2} N at {tr:.3} s: {:+.1} % (target \
+         {:.0} %), {time_error:+.3} s (target {TOLERANCE_PEAK_TIME} s)",
+        peak_error * 100.0,
+        TOLERANCE_PEAK * 100.0
+    );
+    println!(
+        "  mean force over {}-{} s (reported): {} N against {} N; above {ARRIVAL_FORCE} N from \
+         {} s against {} s",
+        MEAN_WINDOW.0,
+        MEAN_WINDOW.1,
+        num(&metrics["seawall"]["mean_n"]),
+        num(&metrics["experiment"]["mean_n"]),
+        num(&metrics["seawall"]["arrival_s"]),
+        num(&metrics["experiment"]["arrival_s"])
+    );
+    print_verdict(out, &report, passed);
+    Ok(passed)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_case_builds_and_the_record_gives_its_figures() {
+        let scene = seawall_case::parse_str(CASE, FILE, &[])
+            .unwrap()
+            .build::<3>()
+            .unwrap();
+        // The column (40 x 61 x 30) and the one-layer wet bed (120 x 61); the run leaves out
+        // the bed particles within dp/2 of the column.
+        assert_eq!(scene.positions.len(), 40 * 61 * 30 + 120 * 61);
+        let reference = Series::parse("yeh_petroff", REFERENCE, REFERENCE_FILE)
+            .unwrap()
+            .pairs("t [s]", "F [N]")
+            .unwrap();
+        // The README's figures: peak 33.1 N at 0.396 s, about 9.6 N over 0.8-1.2 s.
+        let (t, f) = peak(&reference, 1.2).unwrap();
+        assert!(
+            (f - 33.1).abs() < 0.05 && (t - 0.396).abs() < 0.0015,
+            "{f} {t}"
+        );
+        let mean = time_average(&reference, MEAN_WINDOW.0, MEAN_WINDOW.1).unwrap();
+        assert!((mean - 9.6).abs() < 0.3, "{mean}");
+    }
+}

@@ -1,0 +1,197 @@
+//! `seawall validate dam_break_2d`: the surge front of the 2D dam break against Martin &
+//! Moyce (1952), n^2 = 2, and Koshizuka & Oka (1996). See `validation/dam_break_2d/README.md`.
+
+use std::path::Path;
+
+use seawall_case::Scene;
+use seawall_fluid::Simulation;
+use serde_json::json;
+
+use crate::chart::surge_chart;
+use crate::metrics::{SHIFT_HI, SHIFT_LO, SHIFT_STEP, best_shift, mean_abs_rel_error};
+use crate::reference::Series;
+use crate::runner::{Control, Resume};
+use seawall_run::frames::write_json;
+use seawall_run::gauges::Front;
+use seawall_run::run_scene;
+
+/// The case, embedded so that validation runs from any directory.
+pub const CASE: &str = include_str!("../../../cases/dam_break_2d.yaml");
+/// The case file's path in the repository.
+pub const FILE: &str = "cases/dam_break_2d.yaml";
+const MARTIN_MOYCE: &str =
+    include_str!("../../../validation/dam_break_2d/martin_moyce_1952_surge_n2_2_table.csv");
+const KOSHIZUKA_OKA: &str =
+    include_str!("../../../validation/dam_break_2d/koshizuka_oka_1996_surge_pysph.csv");
+
+/// Mean absolute relative error of Z over the experimental points with T up to this.
+const T_MAX: f64 = 3.0;
+/// Target without a time shift.
+const TOLERANCE: f64 = 0.12;
+/// Target after the best time shift in `[SHIFT_LO, SHIFT_HI]`.
+const TOLERANCE_SHIFTED: f64 = 0.03;
+/// Front samples every this much T.
+const SAMPLE_DT: f64 = 0.005;
+
+/// The surge front `Z = (x_front + dp/2 - x_wall) / a` against `T = t sqrt(2 g / a)`,
+/// where the front `x_front` is the furthest-downstream particle within `2h` (the wall
+/// force's range) of the floor ([`Front`], as the `front` gauge), and the column width
+/// `a`, back wall `x_wall` and floor come from the initial fill (the column touches the
+/// back wall and the floor).
+pub struct FrontTracker {
+    x_wall: f64,
+    front: Front,
+    a: f64,
+    time_scale: f64,
+    next: f64,
+    /// `(T, Z)` samples.
+    pub samples: Vec<(f64, f64)>,
+}
+
+impl FrontTracker {
+    /// A tracker for the initial fill of `scene`.
+    pub fn new(scene: &Scene<2>) -> Self {
+        let dp = scene.params.dp;
+        let xs = scene.positions.iter().map(|p| p[0]);
+        let x_wall = xs.clone().fold(f64::INFINITY, f64::min) - 0.5 * dp;
+        let x_max = xs.fold(f64::NEG_INFINITY, f64::max) + 0.5 * dp;
+        let a = x_max - x_wall;
+        let g = scene.params.gravity[1].abs();
+        Self {
+            x_wall,
+            front: Front::new(&scene.positions, dp),
+            a,
+            time_scale: (2.0 * g / a).sqrt(),
+            next: 0.0,
+            samples: Vec::new(),
+        }
+    }
+
+    /// Record the front if a sample is due.
+    pub fn sample(&mut self, sim: &Simulation<2>) {
+        let t = sim.time * self.time_scale;
+        if t + 1e-12 < self.next {
+            return;
+        }
+        self.next = t + SAMPLE_DT;
+        if let Some(x) = self.front.x(&sim.particles.x, sim.params.h) {
+            self.samples
+                .push((t, (x + 0.5 * sim.params.dp - self.x_wall) / self.a));
+        }
+    }
+}
+
+/// Run the validation into `out`; returns whether both targets are met.
+pub fn validate(
+    out: &Path,
+    quick: bool,
+    overrides: &[String],
+    ctl: &Control,
+) -> Result<bool, String> {
+    let mut sets: Vec<String> = Vec::new();
+    if quick {
+        // a / dp = 20: the coarse resolution of the convergence table, for CI.
+        sets.push("resolution.dp=0.0028575".into());
+    }
+    sets.extend(overrides.iter().cloned());
+    let resume = Resume::Refused {
+        case: "dam_break_2d",
+        what: "the surge front",
+    };
+    resume.check(ctl)?;
+    let case = seawall_case::parse_str(CASE, FILE, &sets).map_err(|e| e.to_string())?;
+    let mut scene = case.build::<2>().map_err(|e| e.to_string())?;
+    let mut front = FrontTracker::new(&scene);
+    let opts = ctl.run_options(out);
+    let report =
+        run_scene(&mut scene, &opts, &mut |sim| front.sample(sim)).map_err(|e| resume.error(e))?;
+
+    let mm = Series::parse(
+        "martin_moyce_1952",
+        MARTIN_MOYCE,
+        "martin_moyce_1952_surge_n2_2_table.csv",
+    )?;
+    let ko = Series::parse(
+        "koshizuka_oka_1996",
+        KOSHIZUKA_OKA,
+        "koshizuka_oka_1996_surge_pysph.csv",
+    )?;
+    let (rt, rz) = (
+        mm.column("T").ok_or("no T column")?,
+        mm.column("Z").ok_or("no Z column")?,
+    );
+    let (st, sz): (Vec<f64>, Vec<f64>) = front.samples.iter().copied().unzip();
+    let error = mean_abs_rel_error(&st, &sz, rt, rz, T_MAX, 0.0)
+        .ok_or("the front was never on the floor")?;
+    let (shift, shifted) = best_shift(&st, &sz, rt, rz, T_MAX, SHIFT_LO, SHIFT_HI, SHIFT_STEP);
+    let passed = error <= TOLERANCE && shifted <= TOLERANCE_SHIFTED;
+    let a_over_dp = front.a / scene.params.dp;
+
+    let mm_pts = mm.pairs("T", "Z").ok_or("no T/Z")?;
+    let ko_pts = ko.pairs("T", "Z").ok_or("no T/Z")?;
+    let label = format!("seawall, a/dp = {a_over_dp:.0}");
+    let refs: [(&str, &[(f64, f64)]); 2] = [
+        ("Martin & Moyce 1952, n² = 2", &mm_pts),
+        ("Koshizuka & Oka 1996", &ko_pts),
+    ];
+    let title = format!(
+        "Dam break surge front: error {:.1} %, {:.1} % after shift {shift:.3}",
+        error * 100.0,
+        shifted * 100.0
+    );
+    surge_chart(
+        &out.join("surge.svg"),
+        &title,
+        &front.samples,
+        &label,
+        &refs,
+        "T = t sqrt(2g/a)",
+        "Z = z/a",
+    )?;
+
+    let metrics = json!({
+        "case": "dam_break_2d",
+        "metric": "mean absolute relative error of the surge front Z over Martin & Moyce (1952) n²=2 points with T <= 3",
+        "error": error,
+        "error_shifted": shifted,
+        "best_shift": shift,
+        "tolerance": TOLERANCE,
+        "tolerance_shifted": TOLERANCE_SHIFTED,
+        "passed": passed,
+        "a_over_dp": a_over_dp,
+        "particles": report.particles,
+        "steps": report.steps,
+        "wall_seconds": report.wall_seconds,
+        "relaxation_seconds": report.relaxation_seconds,
+        "relaxation_steps": report.relaxation_steps,
+        "particle_steps_per_second": report.particle_steps_per_second,
+        "threads": rayon::current_num_threads(),
+        "escaped_particles": report.escaped_particles,
+    });
+    write_json(&out.join("metrics.json"), &metrics).map_err(|e| e.to_string())?;
+    let mut csv = String::from("T,Z\n");
+    for (t, z) in &front.samples {
+        csv.push_str(&format!("{t},{z}\n"));
+    }
+    seawall_vtk::write_atomic(&out.join("front.csv"), csv.as_bytes()).map_err(|e| e.to_string())?;
+    println!(
+        "dam_break_2d: a/dp = {a_over_dp:.0}, {} particles, {} steps in {:.2} s ({:.3e} particle-steps/s), \
+         after {} relaxation steps in {:.2} s",
+        report.particles,
+        report.steps,
+        report.wall_seconds,
+        report.particle_steps_per_second,
+        report.relaxation_steps,
+        report.relaxation_seconds
+    );
+    println!(
+        "  front error {:.2} % (target {:.0} %), {:.2} % after the best shift {shift:.3} (target {:.0} %): {}",
+        error * 100.0,
+        TOLERANCE * 100.0,
+        shifted * 100.0,
+        TOLERANCE_SHIFTED * 100.0,
+        if passed { "PASSED" } else { "FAILED" }
+    );
+    println!("  wrote {}", out.join("metrics.json").display());
+    Ok(passed)
+}

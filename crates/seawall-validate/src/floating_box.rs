@@ -1,0 +1,179 @@
+//! `seawall validate floating_box_2d`: a box of half the water's density, released at zero
+//! draft, settles at the Archimedes draft; its heave decays; the heave period is reported
+//! beside the analytic estimate. See `validation/floating_box_2d/README.md`.
+
+use std::path::Path;
+
+use serde_json::json;
+
+use crate::chart::surge_chart;
+use crate::reference::read_csv;
+use crate::runner::{Control, elevation_gauge, run_case, write_metrics};
+
+/// The case, embedded so that validation runs from any directory.
+pub const CASE: &str = include_str!("../../../validation/floating_box_2d/floating_box_2d.yaml");
+
+/// The case file's path in the repository (the label of its errors; its geometry files
+/// are read relative to it).
+pub const FILE: &str = "validation/floating_box_2d/floating_box_2d.yaml";
+
+/// Target: relative error of the mean draft over the last two periods.
+const TOLERANCE: f64 = 0.02;
+/// Box height [m], density ratio, and the analytic heave period estimate [s] (README).
+const HEIGHT: f64 = 0.2;
+const DENSITY_RATIO: f64 = 0.5;
+const PERIOD_ESTIMATE: f64 = 0.938;
+/// The quick (CI) resolution [m].
+const QUICK_DP: f64 = 0.02;
+
+/// Times at which `y - mean` crosses zero upwards (linear interpolation).
+fn up_crossings(t: &[f64], y: &[f64], mean: f64) -> Vec<f64> {
+    let mut out = Vec::new();
+    for k in 1..t.len().min(y.len()) {
+        let (a, b) = (y[k - 1] - mean, y[k] - mean);
+        if a < 0.0 && b >= 0.0 {
+            out.push(t[k - 1] + (t[k] - t[k - 1]) * (-a) / (b - a));
+        }
+    }
+    out
+}
+
+/// Run the validation into `out`; returns whether the draft target is met and the heave
+/// decays.
+pub fn validate(
+    out: &Path,
+    quick: bool,
+    overrides: &[String],
+    ctl: &Control,
+) -> Result<bool, String> {
+    let mut sets = Vec::new();
+    if quick {
+        sets.push(format!("resolution.dp={QUICK_DP}"));
+        sets.push(format!(
+            "bodies[0].position=[1.0,{}]",
+            1.0 + 0.5 * QUICK_DP + 0.1
+        ));
+    }
+    sets.extend(overrides.iter().cloned());
+    let (scene, report) = run_case::<2>(CASE, FILE, &sets, out, ctl)?;
+    let dp = scene.params.dp;
+    // The mean of the two elevation gauges of the case, away from the box.
+    let (left, right) = (
+        elevation_gauge(out, "eta_left")?,
+        elevation_gauge(out, "eta_right")?,
+    );
+    let surface: Vec<(f64, f64)> = left
+        .iter()
+        .zip(&right)
+        .map(|(l, r)| (l.0, 0.5 * (l.1 + r.1)))
+        .collect();
+
+    let body = read_csv(&out.join("bodies").join("box.csv"))?;
+    let t = body.column("time_s").ok_or("box.csv: no time_s column")?;
+    let y = body.column("com_y_m").ok_or("box.csv: no com_y_m column")?;
+    let level_at = |time: f64| {
+        surface
+            .iter()
+            .min_by(|a, b| (a.0 - time).abs().total_cmp(&(b.0 - time).abs()))
+            .map_or(f64::NAN, |s| s.1)
+    };
+    let draft: Vec<(f64, f64)> = t
+        .iter()
+        .zip(y)
+        .map(|(&ti, &yi)| (ti, level_at(ti) - (yi - 0.5 * HEIGHT)))
+        .collect();
+    let end = t.last().copied().unwrap_or(0.0);
+    let tail: Vec<f64> = draft
+        .iter()
+        .filter(|(ti, _)| *ti >= end - 2.0 * PERIOD_ESTIMATE)
+        .map(|d| d.1)
+        .collect();
+    let mean_draft = tail.iter().sum::<f64>() / tail.len().max(1) as f64;
+    let expected = DENSITY_RATIO * HEIGHT;
+    let error = (mean_draft - expected).abs() / expected;
+    // Heave about the final mean position of the centre.
+    let y_tail: Vec<f64> = t
+        .iter()
+        .zip(y)
+        .filter(|(ti, _)| **ti >= end - 2.0 * PERIOD_ESTIMATE)
+        .map(|(_, yi)| *yi)
+        .collect();
+    let y_mean = y_tail.iter().sum::<f64>() / y_tail.len().max(1) as f64;
+    let ups = up_crossings(t, y, y_mean);
+    let periods: Vec<f64> = ups.windows(2).map(|w| w[1] - w[0]).collect();
+    let period = (!periods.is_empty())
+        .then(|| periods.iter().take(3).sum::<f64>() / periods.len().min(3) as f64);
+    // Amplitude per cycle: the largest |y - mean| between successive up-crossings.
+    let amplitudes: Vec<f64> = ups
+        .windows(2)
+        .map(|w| {
+            t.iter()
+                .zip(y)
+                .filter(|(ti, _)| **ti >= w[0] && **ti < w[1])
+                .map(|(_, yi)| (yi - y_mean).abs())
+                .fold(0.0, f64::max)
+        })
+        .collect();
+    let decays = amplitudes.len() >= 2 && amplitudes.windows(2).all(|a| a[1] < a[0]);
+    let decrement: Vec<f64> = amplitudes.windows(2).map(|a| (a[0] / a[1]).ln()).collect();
+    let passed = error <= TOLERANCE && decays;
+
+    let heave: Vec<(f64, f64)> = t
+        .iter()
+        .zip(y)
+        .map(|(&ti, &yi)| (ti, yi - 0.5 * HEIGHT))
+        .collect();
+    let level: Vec<(f64, f64)> = surface.clone();
+    let archimedes: Vec<(f64, f64)> = surface.iter().map(|&(ti, l)| (ti, l - expected)).collect();
+    let refs: [(&str, &[(f64, f64)]); 2] = [
+        ("free surface (gauges eta_left, eta_right)", &level),
+        ("Archimedes: surface - 0.5 H", &archimedes),
+    ];
+    surge_chart(
+        &out.join("heave.svg"),
+        &format!(
+            "Floating box (500 kg/m³): draft error {:.2} %, heave period {}",
+            error * 100.0,
+            period.map_or("n/a".into(), |p| format!("{p:.3} s"))
+        ),
+        &heave,
+        &format!("box bottom, seawall, dp = {dp} m"),
+        &refs,
+        "t [s]",
+        "z [m]",
+    )?;
+    let metrics = json!({
+        "case": "floating_box_2d",
+        "metric": "relative error of the mean draft over the last two periods against Archimedes (0.5 H)",
+        "draft_m": mean_draft,
+        "draft_expected_m": expected,
+        "error": error,
+        "tolerance": TOLERANCE,
+        "heave_period_s": period,
+        "heave_period_estimate_s": PERIOD_ESTIMATE,
+        "amplitudes_m": amplitudes,
+        "log_decrement": decrement,
+        "decays": decays,
+        "passed": passed,
+        "dp_m": dp,
+    });
+    write_metrics(
+        out,
+        "floating_box_2d",
+        &format!("dp = {dp} m"),
+        metrics,
+        &report,
+    )?;
+    println!(
+        "  draft {:.4} m vs {:.4} m: error {:.2} % (target {:.0} %); heave decays: {decays}; \
+         period {} (estimate {PERIOD_ESTIMATE} s): {}",
+        mean_draft,
+        expected,
+        error * 100.0,
+        TOLERANCE * 100.0,
+        period.map_or("n/a".into(), |p| format!("{p:.3} s")),
+        if passed { "PASSED" } else { "FAILED" }
+    );
+    println!("  wrote {}", out.join("metrics.json").display());
+    Ok(passed)
+}

@@ -1,0 +1,470 @@
+//! `seawall validate lobovsky_2d`: the pressure on the downstream wall and the water levels
+//! of the Lobovsky et al. (2014) H = 300 mm dam break, in 2D, against the measured
+//! "peak event 5" record and PySPH's digitized curve. See `validation/lobovsky_2d/README.md`.
+
+use std::path::Path;
+use std::time::SystemTime;
+
+use seawall_case::Scene;
+use serde_json::json;
+
+use crate::chart::{Panel, line_panels};
+use crate::metrics::{first_crossing, mean_abs_error, peak, time_average};
+use crate::reference::Series;
+use crate::runner::{Control, gauge_rows, print_verdict, run_case, stopped_run, write_metrics};
+use seawall_run::frames::write_json;
+
+/// The case, embedded so that validation runs from any directory.
+pub const CASE: &str = include_str!("../../../validation/lobovsky_2d/lobovsky_2d.yaml");
+/// The case file's path in the repository (the label of its errors; its geometry files
+/// are read relative to it).
+pub const FILE: &str = "validation/lobovsky_2d/lobovsky_2d.yaml";
+const EVENT5: &str =
+    include_str!("../../../validation/lobovsky_2d/lobovsky_2014_H300_pressure_event5_subset.csv");
+const DIGITIZED: [(&str, &str); 3] = [
+    (
+        "P1",
+        include_str!("../../../validation/lobovsky_2d/lobovsky_2014_H300_P1_pysph_digitized.csv"),
+    ),
+    (
+        "P3",
+        include_str!("../../../validation/lobovsky_2d/lobovsky_2014_H300_P3_pysph_digitized.csv"),
+    ),
+    (
+        "P4",
+        include_str!("../../../validation/lobovsky_2d/lobovsky_2014_H300_P4_pysph_digitized.csv"),
+    ),
+];
+const WATER_LEVELS: &str =
+    include_str!("../../../validation/lobovsky_2d/lobovsky_2014_H300_water_levels.csv");
+
+/// The case's pressure gauges and their event-5 columns.
+const SENSORS: [(&str, &str); 3] = [("P1", "P1_z3mm"), ("P3", "P3_z30mm"), ("P4", "P4_z80mm")];
+/// The case's water-level gauges, their reference columns and positions [mm].
+const LEVELS: [(&str, &str, u32); 4] = [
+    ("H1", "H1_x300mm", 300),
+    ("H2", "H2_x865mm", 865),
+    ("H3", "H3_x1114mm", 1114),
+    ("H4", "H4_x1362mm", 1362),
+];
+/// The quasi-static plateau: the time average of p/(rho g H) over this window of T.
+const PLATEAU: (f64, f64) = (3.0, 5.5);
+/// The impact time: the first T at which p/(rho g H) reaches this.
+const THRESHOLD: f64 = 0.5;
+/// Targets: relative errors against event 5.
+const TOLERANCE_PLATEAU: f64 = 0.10;
+const TOLERANCE_IMPACT: f64 = 0.05;
+/// The quick (CI) resolution [m]: H / 30.
+const QUICK_DP: f64 = 0.01;
+/// The impact chart's window of T.
+const IMPACT_WINDOW: (f64, f64) = (2.0, 3.5);
+
+/// `(T, value)` of a reference file's columns `T` and `column`.
+fn reference(series: &Series, column: &str) -> Result<Vec<(f64, f64)>, String> {
+    series.pairs("t_sqrt_g_over_H", column).ok_or(format!(
+        "{}: no t_sqrt_g_over_H, {column} columns",
+        series.name
+    ))
+}
+
+/// A relative error, `(sim - reference) / reference`.
+fn relative(sim: f64, reference: f64) -> f64 {
+    (sim - reference) / reference
+}
+
+/// The gauge records of a run, nondimensional, with the references and the figures
+/// compared.
+struct Analysis {
+    resolution: String,
+    /// The end of the record, in T.
+    t_end: f64,
+    /// Per pressure gauge: name, seawall, event 5, digitized.
+    sensors: Vec<Curves>,
+    /// Per water-level gauge: name, reference column, x [mm], seawall, reference, and the
+    /// mean absolute error with its number of points.
+    levels: Vec<Level>,
+    plateau: Option<f64>,
+    /// Event 5, digitized.
+    plateau_ref: [f64; 2],
+    impact: Option<f64>,
+    impact_ref: [f64; 2],
+}
+
+type Curves = (
+    &'static str,
+    Vec<(f64, f64)>,
+    Vec<(f64, f64)>,
+    Vec<(f64, f64)>,
+);
+type Level = (
+    &'static str,
+    &'static str,
+    u32,
+    Vec<(f64, f64)>,
+    Vec<(f64, f64)>,
+    Option<(f64, usize)>,
+);
+
+impl Analysis {
+    /// Reads the gauges of the run of `scene` in `out` up to `t_stop` [s] and the
+    /// references, and computes the figures.
+    fn new(out: &Path, scene: &Scene<2>, t_stop: f64) -> Result<Self, String> {
+        let depth = scene.depth;
+        let g = scene.params.gravity[1].abs();
+        let time_scale = (g / depth).sqrt();
+        let pressure_scale = scene.params.rho0 * g * depth;
+        let t_end = t_stop * time_scale;
+        // Nondimensional gauge records; a dry sample is zero pressure or zero depth (the
+        // floor is at z = 0).
+        let record = |name: &str, column: &str, scale: f64| -> Result<Vec<(f64, f64)>, String> {
+            Ok(gauge_rows(out, name, column)?
+                .into_iter()
+                .map(|(t, v)| (t * time_scale, v.unwrap_or(0.0) / scale))
+                .collect())
+        };
+        let event5 = Series::parse(
+            "event5",
+            EVENT5,
+            "lobovsky_2014_H300_pressure_event5_subset.csv",
+        )?;
+        let mut sensors = Vec::new();
+        for ((name, column), (_, digitized)) in SENSORS.iter().zip(DIGITIZED) {
+            let file = format!("lobovsky_2014_H300_{name}_pysph_digitized.csv");
+            sensors.push((
+                *name,
+                record(name, "p_pa", pressure_scale)?,
+                reference(&event5, column)?,
+                reference(&Series::parse(name, digitized, &file)?, "p_over_rhogH")?,
+            ));
+        }
+        let levels_ref = Series::parse(
+            "water_levels",
+            WATER_LEVELS,
+            "lobovsky_2014_H300_water_levels.csv",
+        )?;
+        let mut levels = Vec::new();
+        for (name, column, x_mm) in LEVELS {
+            let sim = record(name, "eta_m", depth)?;
+            let reference = reference(&levels_ref, column)?;
+            let error = mean_abs_error(&sim, &reference, t_end);
+            levels.push((name, column, x_mm, sim, reference, error));
+        }
+        let (p1, p1_event5, p1_digitized) = (&sensors[0].1, &sensors[0].2, &sensors[0].3);
+        let plateau_ref = [
+            time_average(p1_event5, PLATEAU.0, PLATEAU.1).ok_or("event 5: no plateau")?,
+            time_average(p1_digitized, PLATEAU.0, PLATEAU.1).ok_or("digitized P1: no plateau")?,
+        ];
+        let impact_ref = [
+            first_crossing(p1_event5, THRESHOLD).ok_or("event 5: no impact")?,
+            first_crossing(p1_digitized, THRESHOLD).ok_or("digitized P1: no impact")?,
+        ];
+        Ok(Self {
+            resolution: format!("H/dp = {:.0}", depth / scene.params.dp),
+            t_end,
+            plateau: time_average(p1, PLATEAU.0, PLATEAU.1),
+            impact: first_crossing(p1, THRESHOLD),
+            sensors,
+            levels,
+            plateau_ref,
+            impact_ref,
+        })
+    }
+
+    /// The P1 plateau's relative errors against event 5 and the digitized curve.
+    fn plateau_errors(&self) -> [Option<f64>; 2] {
+        self.plateau_ref
+            .map(|r| self.plateau.map(|p| relative(p, r)))
+    }
+
+    /// The P1 impact time's relative errors against event 5 and the digitized curve.
+    fn impact_errors(&self) -> [Option<f64>; 2] {
+        self.impact_ref.map(|r| self.impact.map(|t| relative(t, r)))
+    }
+
+    /// Whether the P1 plateau and impact time meet their targets against event 5.
+    fn targets_met(&self) -> bool {
+        let [plateau, _] = self.plateau_errors();
+        let [impact, _] = self.impact_errors();
+        plateau.is_some_and(|e| e.abs() <= TOLERANCE_PLATEAU)
+            && impact.is_some_and(|e| e.abs() <= TOLERANCE_IMPACT)
+    }
+
+    /// Writes `pressure.svg`, `impact.svg` and `water_levels.svg` into `out`.
+    fn charts(&self, out: &Path) -> Result<(), String> {
+        let sim_label = format!("seawall, {}", self.resolution);
+        let x_label = "T = t sqrt(g/H)";
+        let pressure_panels: Vec<Panel> = self
+            .sensors
+            .iter()
+            .map(|(name, sim, ev5, dig)| Panel {
+                y_label: match *name {
+                    "P1" => "P1 (z = 3 mm): p/(rho g H)",
+                    "P3" => "P3 (z = 30 mm): p/(rho g H)",
+                    _ => "P4 (z = 80 mm): p/(rho g H)",
+                },
+                curves: vec![
+                    (sim_label.as_str(), sim.as_slice()),
+                    ("Lobovsky et al. 2014, event 5", ev5.as_slice()),
+                    ("Lobovsky et al. 2014, digitized (PySPH)", dig.as_slice()),
+                ],
+            })
+            .collect();
+        let [plateau, _] = self.plateau_errors();
+        let [impact, _] = self.impact_errors();
+        let pct = |e: Option<f64>| e.map_or("-".into(), |e| format!("{:+.1} %", e * 100.0));
+        let title = format!(
+            "Lobovsky dam break, downstream wall: P1 plateau {}, impact time {} (event 5)",
+            pct(plateau),
+            pct(impact)
+        );
+        let range = (0.0, self.t_end);
+        line_panels(
+            &out.join("pressure.svg"),
+            &title,
+            x_label,
+            range,
+            &pressure_panels,
+        )?;
+        line_panels(
+            &out.join("impact.svg"),
+            "Lobovsky dam break: the impact on P1 (z = 3 mm)",
+            x_label,
+            IMPACT_WINDOW,
+            &pressure_panels[..1],
+        )?;
+        let labels: Vec<String> = self
+            .levels
+            .iter()
+            .map(|(name, _, x_mm, ..)| format!("{name} (x = {x_mm} mm): h/H"))
+            .collect();
+        let level_panels: Vec<Panel> = self
+            .levels
+            .iter()
+            .zip(&labels)
+            .map(|((_, _, _, sim, reference, _), label)| Panel {
+                y_label: label,
+                curves: vec![
+                    (sim_label.as_str(), sim.as_slice()),
+                    ("Lobovsky et al. 2014", reference.as_slice()),
+                ],
+            })
+            .collect();
+        line_panels(
+            &out.join("water_levels.svg"),
+            "Lobovsky dam break: water levels",
+            x_label,
+            range,
+            &level_panels,
+        )
+    }
+
+    /// The figures as JSON, with `passed`.
+    fn metrics(&self, passed: bool) -> serde_json::Value {
+        let figures = |pts: &[(f64, f64)]| {
+            let peak = peak(pts, self.t_end);
+            json!({
+                "plateau": time_average(pts, PLATEAU.0, PLATEAU.1),
+                "impact_time": first_crossing(pts, THRESHOLD),
+                "peak": peak.map(|p| p.1),
+                "peak_time": peak.map(|p| p.0),
+            })
+        };
+        let sensors: serde_json::Map<String, serde_json::Value> = self
+            .sensors
+            .iter()
+            .map(|(name, sim, ev5, dig)| {
+                let f = json!({
+                    "seawall": figures(sim),
+                    "event5": figures(ev5),
+                    "digitized": figures(dig),
+                });
+                (name.to_string(), f)
+            })
+            .collect();
+        let levels: serde_json::Map<String, serde_json::Value> = self
+            .levels
+            .iter()
+            .map(|(name, column, _, _, _, error)| {
+                let f = json!({
+                    "reference_column": column,
+                    "mean_abs_error_h_over_H": error.map(|e| e.0),
+                    "points": error.map(|e| e.1),
+                });
+                (name.to_string(), f)
+            })
+            .collect();
+        let [plateau_error, plateau_error_digitized] = self.plateau_errors();
+        let [impact_error, impact_error_digitized] = self.impact_errors();
+        json!({
+            "case": "lobovsky_2d",
+            "metric": "P1 (z = 3 mm): relative errors against event 5 of the quasi-static plateau (time average of p/(rho g H) over T = t sqrt(g/H) in [3, 5.5]) and of the impact time (first T with p/(rho g H) >= 0.5); peaks reported, not judged; water levels: mean absolute error of h/H",
+            "resolution": self.resolution,
+            "plateau": self.plateau,
+            "plateau_event5": self.plateau_ref[0],
+            "plateau_digitized": self.plateau_ref[1],
+            "plateau_error": plateau_error,
+            "plateau_error_digitized": plateau_error_digitized,
+            "plateau_window": PLATEAU,
+            "impact_time": self.impact,
+            "impact_time_event5": self.impact_ref[0],
+            "impact_time_digitized": self.impact_ref[1],
+            "impact_time_error": impact_error,
+            "impact_time_error_digitized": impact_error_digitized,
+            "impact_threshold": THRESHOLD,
+            "tolerance_plateau": TOLERANCE_PLATEAU,
+            "tolerance_impact_time": TOLERANCE_IMPACT,
+            "sensors": sensors,
+            "water_levels": levels,
+            "t_end": self.t_end,
+            "passed": passed,
+        })
+    }
+
+    /// Prints the figures against the targets.
+    fn print(&self) {
+        let pct = |e: Option<f64>| e.map_or("-".into(), |e| format!("{:+.1} %", e * 100.0));
+        let num = |v: Option<f64>| v.map_or("-".into(), |v| format!("{v:.3}"));
+        let [plateau, plateau_digitized] = self.plateau_errors();
+        let [impact, impact_digitized] = self.impact_errors();
+        println!(
+            "  P1 plateau (mean p/(rho g H), T in [{}, {}]): {} against {:.3} (event 5): {} \
+             (target {:.0} %); against {:.3} (digitized): {}",
+            PLATEAU.0,
+            PLATEAU.1,
+            num(self.plateau),
+            self.plateau_ref[0],
+            pct(plateau),
+            TOLERANCE_PLATEAU * 100.0,
+            self.plateau_ref[1],
+            pct(plateau_digitized)
+        );
+        println!(
+            "  P1 impact (first T with p/(rho g H) >= {THRESHOLD}): {} against {:.3} (event 5): \
+             {} (target {:.0} %); against {:.3} (digitized): {}",
+            num(self.impact),
+            self.impact_ref[0],
+            pct(impact),
+            TOLERANCE_IMPACT * 100.0,
+            self.impact_ref[1],
+            pct(impact_digitized)
+        );
+        let show = |p: Option<(f64, f64)>| {
+            p.map_or("none".into(), |(t, v)| format!("{v:.2} at T = {t:.3}"))
+        };
+        for (name, sim, ev5, dig) in &self.sensors {
+            println!(
+                "  {name}: peak (reported, not judged) {}, event 5 {}, digitized {}; plateau {} \
+                 (event 5 {})",
+                show(peak(sim, self.t_end)),
+                show(peak(ev5, self.t_end)),
+                show(peak(dig, self.t_end)),
+                num(time_average(sim, PLATEAU.0, PLATEAU.1)),
+                num(time_average(ev5, PLATEAU.0, PLATEAU.1))
+            );
+        }
+        let levels: Vec<String> = self
+            .levels
+            .iter()
+            .map(|(name, _, x_mm, _, _, error)| {
+                format!("{name} (x = {x_mm} mm) {}", num(error.map(|e| e.0)))
+            })
+            .collect();
+        println!(
+            "  water levels, mean |h/H error| over T <= {:.2}: {}",
+            self.t_end,
+            levels.join(", ")
+        );
+    }
+}
+
+/// Run the validation into `out`; returns whether the P1 plateau and impact time meet
+/// their targets against event 5 and no particle leaves the tank. A run that stops early
+/// (a particle leaving the domain, say) is an error, after the figures of its record up
+/// to the stop are printed and written (`metrics.json` with `run_error`, the charts).
+pub fn validate(
+    out: &Path,
+    quick: bool,
+    overrides: &[String],
+    ctl: &Control,
+) -> Result<bool, String> {
+    let mut sets = Vec::new();
+    if quick {
+        sets.push(format!("resolution.dp={QUICK_DP}"));
+    }
+    sets.extend(overrides.iter().cloned());
+    let started = SystemTime::now();
+    match run_case::<2>(CASE, FILE, &sets, out, ctl) {
+        Ok((scene, report)) => {
+            let a = Analysis::new(out, &scene, scene.end_time)?;
+            a.charts(out)?;
+            let passed = a.targets_met() && report.escaped_particles == 0;
+            let mut metrics = a.metrics(passed);
+            metrics["dp_m"] = json!(scene.params.dp);
+            write_metrics(out, "lobovsky_2d", &a.resolution, metrics, &report)?;
+            a.print();
+            print_verdict(out, &report, passed);
+            Ok(passed)
+        }
+        Err(e) => {
+            let stopped = stopped_run(out, started).and_then(|(t, summary)| {
+                let scene = seawall_case::parse_str(CASE, FILE, &sets).ok()?;
+                Some((t, summary, scene.build::<2>().ok()?))
+            });
+            let Some((t_stop, summary, scene)) = stopped else {
+                return Err(e);
+            };
+            let a = Analysis::new(out, &scene, t_stop)?;
+            a.charts(out)?;
+            let mut metrics = a.metrics(false);
+            metrics["dp_m"] = json!(scene.params.dp);
+            metrics["run_error"] = json!(e);
+            metrics["summary"] = summary;
+            write_json(&out.join("metrics.json"), &metrics).map_err(|e| e.to_string())?;
+            println!(
+                "lobovsky_2d: {}: the run stopped at t = {t_stop:.4} s (T = {:.3}); its record \
+                 up to there:",
+                a.resolution, a.t_end
+            );
+            a.print();
+            println!("  wrote {}", out.join("metrics.json").display());
+            Err(format!("{e} (FAILED: the run did not reach the end)"))
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_case_builds_and_the_references_give_their_figures() {
+        let scene = seawall_case::parse_str(CASE, FILE, &[])
+            .unwrap()
+            .build::<2>()
+            .unwrap();
+        assert_eq!(scene.positions.len(), 120 * 60);
+        assert_eq!(scene.depth, 0.3);
+        let names: Vec<&str> = scene.gauges.iter().map(|g| g.name.as_str()).collect();
+        assert_eq!(names, ["P1", "P3", "P4", "H1", "H2", "H3", "H4"]);
+        // Event 5 (the subset): plateau 0.707 (0.70695 over all 25 001 rows), impact at
+        // T = 2.4446, peak 3.044 at T = 2.4546; the digitized P1: 0.635, 2.428.
+        let event5 = Series::parse("event5", EVENT5, "event5").unwrap();
+        assert_eq!(event5.len(), 3760);
+        let p1 = reference(&event5, "P1_z3mm").unwrap();
+        let plateau = time_average(&p1, PLATEAU.0, PLATEAU.1).unwrap();
+        assert!((plateau - 0.70696).abs() < 1e-4, "{plateau}");
+        let impact = first_crossing(&p1, THRESHOLD).unwrap();
+        assert!((impact - 2.4446).abs() < 1e-4, "{impact}");
+        assert_eq!(peak(&p1, 10.0), Some((2.45462, 3.0441)));
+        let digitized = Series::parse("P1", DIGITIZED[0].1, "P1").unwrap();
+        let d1 = reference(&digitized, "p_over_rhogH").unwrap();
+        let plateau = time_average(&d1, PLATEAU.0, PLATEAU.1).unwrap();
+        assert!((plateau - 0.6353).abs() < 1e-4, "{plateau}");
+        let impact = first_crossing(&d1, THRESHOLD).unwrap();
+        assert!((impact - 2.4279).abs() < 1e-4, "{impact}");
+        let levels = Series::parse("levels", WATER_LEVELS, "levels").unwrap();
+        for (_, column, _) in LEVELS {
+            assert!(reference(&levels, column).unwrap().len() > 500, "{column}");
+        }
+    }
+}

@@ -1,0 +1,193 @@
+//! Every validation `seawall validate` knows: its name, case file, primary error, and the
+//! function that runs it; and the stability study, which runs its own grid of cases.
+
+use std::path::Path;
+
+use serde_json::Value;
+
+use crate::runner::Control;
+use crate::spec::Spec;
+use crate::{
+    box_drop, box_impact, dam_break, floating_box, lobovsky, solitary_runup, spheric2, stability,
+    wedge_entry,
+};
+
+/// The name of the stability study, which `seawall validate` runs like a validation.
+pub const STABILITY: &str = "stability";
+/// The stability study's `validation.yaml`.
+pub const STABILITY_SPEC: &str = include_str!("../../../validation/stability/validation.yaml");
+
+/// The signature of a validation: run it into the output directory (`--quick`, `--set`
+/// overrides, how to run); whether all its targets were met.
+pub type Validate = fn(&Path, bool, &[String], &Control) -> Result<bool, String>;
+
+/// A `seawall validate` case.
+pub struct Validation {
+    /// The name `seawall validate` takes.
+    pub name: &'static str,
+    /// Its embedded case text, to check the overrides before any run.
+    pub case: &'static str,
+    /// The case file's path in the repository, which names the case in errors and anchors
+    /// the geometry files it reads.
+    pub file: &'static str,
+    /// Its `validation.yaml` ([`Spec`]).
+    pub spec: &'static str,
+    /// Runs it.
+    pub run: Validate,
+}
+
+/// Every validation case, in the order `seawall validate` lists them.
+pub const VALIDATIONS: [Validation; 9] = [
+    Validation {
+        name: "dam_break_2d",
+        case: dam_break::CASE,
+        file: dam_break::FILE,
+        run: dam_break::validate,
+        spec: include_str!("../../../validation/dam_break_2d/validation.yaml"),
+    },
+    Validation {
+        name: "wedge_entry_2d",
+        case: wedge_entry::CASE,
+        file: wedge_entry::FILE,
+        run: wedge_entry::validate,
+        spec: include_str!("../../../validation/wedge_entry_2d/validation.yaml"),
+    },
+    Validation {
+        name: "floating_box_2d",
+        case: floating_box::CASE,
+        file: floating_box::FILE,
+        run: floating_box::validate,
+        spec: include_str!("../../../validation/floating_box_2d/validation.yaml"),
+    },
+    Validation {
+        name: "box_drop_2d",
+        case: box_drop::CASE,
+        file: box_drop::FILE,
+        run: box_drop::validate,
+        spec: include_str!("../../../validation/box_drop_2d/validation.yaml"),
+    },
+    Validation {
+        name: "box_drop_3d",
+        case: box_drop::CASE_3D,
+        file: box_drop::FILE_3D,
+        run: box_drop::validate_3d,
+        spec: include_str!("../../../validation/box_drop_3d/validation.yaml"),
+    },
+    Validation {
+        name: "box_impact_3d",
+        case: box_impact::CASE,
+        file: box_impact::FILE,
+        run: box_impact::validate,
+        spec: include_str!("../../../validation/box_impact_3d/validation.yaml"),
+    },
+    Validation {
+        name: "lobovsky_2d",
+        case: lobovsky::CASE,
+        file: lobovsky::FILE,
+        run: lobovsky::validate,
+        spec: include_str!("../../../validation/lobovsky_2d/validation.yaml"),
+    },
+    Validation {
+        name: "solitary_runup",
+        case: solitary_runup::CASE,
+        file: solitary_runup::FILE,
+        run: solitary_runup::validate,
+        spec: include_str!("../../../validation/solitary_runup/validation.yaml"),
+    },
+    Validation {
+        name: "spheric2",
+        case: spheric2::CASE,
+        file: spheric2::FILE,
+        run: spheric2::validate,
+        spec: include_str!("../../../validation/spheric2/validation.yaml"),
+    },
+];
+
+/// The validation called `name`, if there is one.
+pub fn validation(name: &str) -> Option<&'static Validation> {
+    VALIDATIONS.iter().find(|v| v.name == name)
+}
+
+/// The names of every validation, comma-separated, for error messages.
+pub fn validation_names() -> String {
+    VALIDATIONS
+        .iter()
+        .map(|v| v.name)
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// The primary error of the validation `case` from its `metrics.json` (see
+/// [`Validation::error`]), as an absolute value; `None` if the case has none or the file
+/// lacks it.
+pub fn primary_error(case: &str, metrics: &Value) -> Option<f64> {
+    let largest = |values: Vec<Option<f64>>| -> Option<f64> {
+        let v: Option<Vec<f64>> = values.into_iter().map(|e| e.map(f64::abs)).collect();
+        v.filter(|v| !v.is_empty())
+            .map(|v| v.into_iter().fold(f64::NEG_INFINITY, f64::max))
+    };
+    let e = match case {
+        "dam_break_2d" => metrics["error_shifted"].as_f64(),
+        "wedge_entry_2d" | "floating_box_2d" => metrics["error"].as_f64(),
+        "lobovsky_2d" => metrics["plateau_error"].as_f64(),
+        "box_impact_3d" => metrics["peak_error"].as_f64(),
+        "box_drop_2d" | "box_drop_3d" => metrics["crest_celerity_m_per_s"]
+            .as_f64()
+            .zip(metrics["solitary_celerity_m_per_s"].as_f64())
+            .map(|(c, s)| c / s - 1.0),
+        "solitary_runup" => largest(
+            metrics["runs"]
+                .as_array()?
+                .iter()
+                .map(|r| r["relative_error"].as_f64())
+                .collect(),
+        ),
+        "spheric2" => largest(
+            ["H1", "H2", "H3", "H4"]
+                .iter()
+                .map(|g| metrics["gauges"][g]["mean_abs_error_over_column_height"].as_f64())
+                .collect(),
+        ),
+        _ => None,
+    };
+    e.map(f64::abs).filter(|e| e.is_finite())
+}
+
+impl Validation {
+    /// Its spec.
+    pub fn spec(&self) -> Result<Spec, String> {
+        Spec::parse(
+            self.spec,
+            &format!("validation/{}/validation.yaml", self.name),
+        )
+    }
+}
+
+/// The names and specs of every validation and the stability study, in the order
+/// `seawall validate all` runs them.
+pub fn all() -> impl Iterator<Item = (&'static str, &'static str)> {
+    VALIDATIONS
+        .iter()
+        .map(|v| (v.name, v.spec))
+        .chain([(STABILITY, STABILITY_SPEC)])
+}
+
+/// Run the validation or study called `name` into `out`; whether all its targets were met.
+pub fn run(
+    name: &str,
+    out: &Path,
+    quick: bool,
+    sets: &[String],
+    ctl: &Control,
+) -> Result<bool, String> {
+    if name == STABILITY {
+        return stability::validate(out, quick, sets, ctl);
+    }
+    match validation(name) {
+        Some(v) => (v.run)(out, quick, sets, ctl),
+        None => Err(format!(
+            "unknown validation case `{name}`; known: {}, {STABILITY}",
+            validation_names()
+        )),
+    }
+}

@@ -1,0 +1,352 @@
+//! `seawall validate stability`: every method pushed to where it breaks. Seven studies, each a
+//! grid of settings on a small 2D case run in-process one after another (see
+//! `validation/stability/README.md`); every run is a point classified stable, unstable (it
+//! diverged: the run's error names the criterion) or inaccurate (the study's accuracy
+//! criterion failed). Writes `stability.csv`, `metrics.json` and `stability_map.svg`.
+
+mod cfl;
+mod chart;
+mod noise;
+mod output;
+mod penetration;
+mod rest;
+mod sound;
+pub mod tensile;
+mod viscosity;
+
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use seawall_case::Scene;
+use seawall_fluid::Simulation;
+use serde_json::Value;
+
+use crate::runner::{Control, Resume};
+use seawall_run::frames::write_json;
+use seawall_run::{Interrupt, RunError, RunOptions};
+
+/// The studies keep their indicators in memory during the runs.
+const RESUME: Resume = Resume::Refused {
+    case: "stability",
+    what: "each study's indicator",
+};
+/// The coarse dam break (studies 1, 2, 6), a/dp = 10 for `--quick` (20).
+const DAM_BREAK: CaseFile = CaseFile {
+    text: include_str!("../../../validation/stability/dam_break.yaml"),
+    file: "validation/stability/dam_break.yaml",
+    quick_dp: 0.005715,
+};
+/// The still tank (studies 3, 5, 6), H/dp = 10 for `--quick` (20).
+const STILL_TANK: CaseFile = CaseFile {
+    text: include_str!("../../../validation/stability/still_tank.yaml"),
+    file: "validation/stability/still_tank.yaml",
+    quick_dp: 0.01,
+};
+/// The block thrown at a wall (study 4), 10 particles across it for `--quick` (20).
+const WALL_IMPACT: CaseFile = CaseFile {
+    text: include_str!("../../../validation/stability/wall_impact.yaml"),
+    file: "validation/stability/wall_impact.yaml",
+    quick_dp: 0.01,
+};
+
+/// An embedded case file, the name its errors carry and its `--quick` spacing.
+#[derive(Clone, Copy)]
+struct CaseFile {
+    text: &'static str,
+    file: &'static str,
+    quick_dp: f64,
+}
+
+impl CaseFile {
+    /// The overrides every run of this case starts from: its coarse spacing with `--quick`.
+    fn base(&self, ctx: &Ctx) -> Vec<String> {
+        if ctx.quick {
+            vec![format!("resolution.dp={}", self.quick_dp)]
+        } else {
+            Vec::new()
+        }
+    }
+
+    /// The scene of this case with the overrides `sets`.
+    fn build(&self, sets: &[String]) -> Result<Scene<2>, String> {
+        let case =
+            seawall_case::parse_str(self.text, self.file, sets).map_err(|e| e.to_string())?;
+        case.build::<2>().map_err(|e| e.to_string())
+    }
+}
+
+/// How a point ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Class {
+    /// Ran to the end and met the study's accuracy criterion.
+    Stable,
+    /// Diverged: a check stopped the run.
+    Unstable,
+    /// Ran to the end but failed the study's accuracy criterion.
+    Inaccurate,
+}
+
+impl Class {
+    /// The name in `stability.csv` and `metrics.json`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Class::Stable => "stable",
+            Class::Unstable => "unstable",
+            Class::Inaccurate => "inaccurate",
+        }
+    }
+}
+
+/// One setting of a grid axis: its label and the `--set` overrides it stands for.
+#[derive(Clone, Debug)]
+pub struct Setting {
+    /// Label in the table and on the chart's axis.
+    pub label: String,
+    /// `KEY=VALUE` overrides.
+    pub sets: Vec<String>,
+}
+
+/// A setting labelled `label` with the overrides `sets`.
+fn setting(label: &str, sets: &[&str]) -> Setting {
+    Setting {
+        label: label.into(),
+        sets: sets.iter().map(|s| s.to_string()).collect(),
+    }
+}
+
+/// What a study measured at one point.
+#[derive(Clone, Debug)]
+pub struct Measured {
+    /// The classification.
+    pub class: Class,
+    /// The study's indicator; for a run that diverged, as far as it got (None where it
+    /// diverged before it could be measured).
+    pub indicator: Option<f64>,
+    /// Steps after t = 0.
+    pub steps: u64,
+    /// The run's error, where it diverged.
+    pub error: Option<String>,
+    /// Further measures of the study, for `metrics.json`.
+    pub extra: Value,
+}
+
+/// One point of a study.
+#[derive(Clone, Debug)]
+pub struct Point {
+    /// Index of its row and column in the study's grid.
+    pub cell: (usize, usize),
+    /// Every override of the point: the row's, the column's, then the user's.
+    pub settings: Vec<String>,
+    /// What was measured.
+    pub measured: Measured,
+    /// Wall time of the whole point: set-up, relaxation, step loop and output \[s\].
+    pub wall_seconds: f64,
+    /// Whether this is a recommended setting (the defaults of the case format), whose
+    /// point must be stable.
+    pub recommended: bool,
+}
+
+/// A finished study: its grid and its points.
+#[derive(Clone, Debug)]
+pub struct Study {
+    /// Short name (the `study` column of `stability.csv`).
+    pub name: &'static str,
+    /// Title of its chart panel.
+    pub title: String,
+    /// What the indicator is, with its unit.
+    pub indicator: &'static str,
+    /// The accuracy criterion, in words.
+    pub criterion: String,
+    /// Label of the row and column axes.
+    pub axes: (&'static str, &'static str),
+    /// The rows of the grid.
+    pub rows: Vec<Setting>,
+    /// The columns.
+    pub cols: Vec<Setting>,
+    /// The points, row by row.
+    pub points: Vec<Point>,
+}
+
+impl Study {
+    /// Whether every recommended point is stable.
+    pub fn passed(&self) -> bool {
+        self.points
+            .iter()
+            .filter(|p| p.recommended)
+            .all(|p| p.measured.class == Class::Stable)
+    }
+}
+
+/// What every study needs: where to write, whether quick, and the user's overrides.
+pub struct Ctx {
+    /// The validation's output directory.
+    pub out: PathBuf,
+    /// Coarse and short, fewer points (CI).
+    pub quick: bool,
+    /// Overrides of every run (`--set`), applied after the study's own.
+    pub overrides: Vec<String>,
+    /// Stops the studies' runs when triggered.
+    pub interrupt: Interrupt,
+}
+
+/// How a run ended: its error where it diverged, and its summary.
+struct Ended {
+    error: Option<String>,
+    steps: u64,
+    summary: Value,
+}
+
+/// Run `scene` into `out` (frames, summary), `probe` seeing every step; a run that
+/// diverges (also in the relaxation) is a result, any other failure an error.
+fn run_point(
+    ctx: &Ctx,
+    scene: &mut Scene<2>,
+    out: &Path,
+    probe: &mut dyn FnMut(&Simulation<2>),
+) -> Result<Ended, String> {
+    let opts = RunOptions {
+        quiet: true,
+        interrupt: ctx.interrupt.clone(),
+        overwrite: true,
+        ..RunOptions::new(out)
+    };
+    let error = match seawall_run::run_scene(scene, &opts, probe) {
+        Ok(_) => None,
+        Err(e @ (RunError::Diverged(_) | RunError::Relaxation(_))) => Some(e.to_string()),
+        Err(e) => return Err(format!("{}: {}", out.display(), RESUME.error(e))),
+    };
+    let path = out.join("summary.json");
+    let text = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let summary: Value =
+        serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+    Ok(Ended {
+        error,
+        steps: summary["steps"].as_u64().unwrap_or(0),
+        summary,
+    })
+}
+
+/// A study's measurement of one point: from its cell (row, column), overrides and run
+/// directory to what it measured.
+type Measure<'a> = dyn FnMut((usize, usize), &[String], &Path) -> Result<Measured, String> + 'a;
+
+/// Run every point of the grid `rows` x `cols` (the recommended cells `recommended`) with
+/// `measure`, which gets the point's cell, overrides and run directory, and print a line
+/// each.
+fn run_grid(
+    ctx: &Ctx,
+    name: &'static str,
+    rows: &[Setting],
+    cols: &[Setting],
+    recommended: &[(usize, usize)],
+    measure: &mut Measure,
+) -> Result<Vec<Point>, String> {
+    let mut points = Vec::new();
+    for (i, row) in rows.iter().enumerate() {
+        for (j, col) in cols.iter().enumerate() {
+            let mut settings: Vec<String> = row.sets.iter().chain(&col.sets).cloned().collect();
+            settings.extend(ctx.overrides.iter().cloned());
+            let dir = ctx.out.join(name).join(format!("r{i}_c{j}"));
+            let t0 = Instant::now();
+            let measured = measure((i, j), &settings, &dir)?;
+            let wall_seconds = t0.elapsed().as_secs_f64();
+            println!(
+                "  {name}: {} / {}: {} (indicator {}, {} steps, {wall_seconds:.2} s){}",
+                row.label,
+                col.label,
+                measured.class.name(),
+                measured
+                    .indicator
+                    .map_or("none".into(), |v| format!("{v:.4e}")),
+                measured.steps,
+                measured
+                    .error
+                    .as_ref()
+                    .map_or(String::new(), |e| format!(": {e}"))
+            );
+            points.push(Point {
+                cell: (i, j),
+                settings,
+                measured,
+                wall_seconds,
+                recommended: recommended.contains(&(i, j)),
+            });
+        }
+    }
+    Ok(points)
+}
+
+/// `base` followed by `sets`.
+fn with(base: &[String], sets: &[String]) -> Vec<String> {
+    base.iter().chain(sets).cloned().collect()
+}
+
+/// Unstable where the run diverged (`error`), else stable or inaccurate by `accurate`.
+fn classify(error: &Option<String>, accurate: bool) -> Class {
+    match (error, accurate) {
+        (Some(_), _) => Class::Unstable,
+        (None, true) => Class::Stable,
+        (None, false) => Class::Inaccurate,
+    }
+}
+
+/// `Some(v)` within `tolerance` in magnitude.
+fn within(v: Option<f64>, tolerance: f64) -> bool {
+    v.is_some_and(|v| v.abs() <= tolerance)
+}
+
+/// Every study, in order.
+fn all(ctx: &Ctx) -> Result<Vec<Study>, String> {
+    Ok(vec![
+        cfl::cfl(ctx)?,
+        sound::sound(ctx)?,
+        viscosity::viscosity(ctx)?,
+        penetration::penetration(ctx)?,
+        rest::rest(ctx)?,
+        noise::noise(ctx)?,
+        tensile::tensile(ctx)?,
+    ])
+}
+
+/// Run every study into `out`; returns whether every recommended setting is stable.
+pub fn validate(
+    out: &Path,
+    quick: bool,
+    overrides: &[String],
+    ctl: &Control,
+) -> Result<bool, String> {
+    RESUME.check(ctl)?;
+    let ctx = Ctx {
+        out: out.to_path_buf(),
+        quick,
+        overrides: overrides.to_vec(),
+        interrupt: ctl.interrupt.clone(),
+    };
+    let t0 = Instant::now();
+    let studies = all(&ctx)?;
+    let wall = t0.elapsed().as_secs_f64();
+    std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
+    seawall_vtk::write_atomic(&out.join("stability.csv"), output::csv(&studies).as_bytes())
+        .map_err(|e| e.to_string())?;
+    write_json(
+        &out.join("metrics.json"),
+        &output::metrics(&studies, quick, wall),
+    )
+    .map_err(|e| e.to_string())?;
+    chart::stability_map(&out.join("stability_map.svg"), &studies)?;
+    let passed = studies.iter().all(Study::passed);
+    for s in &studies {
+        println!(
+            "stability {}: recommended settings {}",
+            s.name,
+            if s.passed() { "stable" } else { "NOT stable" }
+        );
+    }
+    println!(
+        "stability: {} points in {wall:.1} s: {}",
+        studies.iter().map(|s| s.points.len()).sum::<usize>(),
+        if passed { "PASSED" } else { "FAILED" }
+    );
+    println!("  wrote {}", out.join("stability.csv").display());
+    Ok(passed)
+}

@@ -1,4 +1,4 @@
-# The peer-comparison dam break (issue 3): a water column L = 1 m wide and 2 m high against
+# The peer-comparison dam break: a water column L = 1 m wide and 2 m high against
 # the back wall of a 4 m x 4 m tank, the set-up PySPH's dam_break_2d example uses, with
 # seawall's standard settings (those of cases/dam_break_2d.yaml). The front at
 # T = t sqrt(2g/L) = 2 is compared with Koshizuka & Oka (1996), which has the same aspect.

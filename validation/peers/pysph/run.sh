@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Side-by-side comparison with PySPH (issue 3): installs PySPH 1.0b2 and VTK in a venv
+# Side-by-side comparison with PySPH: installs PySPH 1.0b2 and VTK in a venv
 # (a few minutes the first time), builds seawall, and prints the table of compare.py.
 # Usage: validation/peers/pysph/run.sh [--dx 0.03 0.02 0.01] [--threads 1 2]
 set -euo pipefail

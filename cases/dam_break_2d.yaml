@@ -12,23 +12,23 @@ resolution:
   dp: 0.00142875        # a / 40: 40 particles across the column, 80 up it
   h_factor: 1.3         # h = 1.3 dp (standard WCSPH choice)
 
-kernel: cubic_spline    # Monaghan (1992), the seed's default
+kernel: cubic_spline    # Monaghan (1992), the default
 
 fluid:
   rho0: 1000.0          # fresh water [kg/m^3]
   coef_sound: 10.0      # c0 = 10 sqrt(g H), H = column height 2a (fluid.depth left to the fill)
-  gamma: 7.0            # Tait exponent for water, seed eq (35)
+  gamma: 7.0            # Tait exponent for water, [Monaghan 2002, eq. 35]
 
 viscosity:
-  alpha: 0.1            # seed eq (30); alpha_0 ~ 0.1 (Morris & Monaghan, after seed eq 34)
-  beta: 2.0             # factor of |v_ab . j| in the signal velocity, seed eq (31)
+  alpha: 0.1            # [Monaghan 2002, eq. 30]; alpha_0 ~ 0.1 (Morris & Monaghan, quoted after [Monaghan 2002, eq. 34])
+  beta: 2.0             # factor of |v_ab . j| in the signal velocity, [Monaghan 2002, eq. 31]
 
 xsph:
   eps: 0.0              # XSPH off
 
-density: continuity     # seed eq (9)
-# No density diffusion: the surge front does not need it (README.md, "Density diffusion
-# across the validations": no consistent change of the front error at a/dp = 20 to 80).
+density: continuity     # [Monaghan 2002, eq. 9]
+# No density diffusion: the surge front does not need it (validation/dam_break_2d/README.md:
+# no consistent change of the front error at a/dp = 20 to 80).
 
 gravity: [0.0, -9.81]   # [m/s^2]
 

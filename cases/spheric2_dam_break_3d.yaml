@@ -19,16 +19,16 @@ kernel: cubic_spline    # Monaghan (1992)
 fluid:
   rho0: 1000.0          # fresh water [kg/m^3]
   coef_sound: 10.0      # c0 = 10 sqrt(g H) = 23.2 m/s, H = 0.55 m the column height (the fill's)
-  gamma: 7.0            # Tait exponent for water, seed eq (35)
+  gamma: 7.0            # Tait exponent for water, [Monaghan 2002, eq. 35]
 
 viscosity:
-  alpha: 0.1            # seed eq (30)
-  beta: 2.0             # seed eq (31)
+  alpha: 0.1            # [Monaghan 2002, eq. 30]
+  beta: 2.0             # [Monaghan 2002, eq. 31]
 
 xsph:
   eps: 0.0              # XSPH off
 
-density: continuity     # seed eq (9)
+density: continuity     # [Monaghan 2002, eq. 9]
 density_diffusion:      # delta-SPH, Molteni & Colagrossi (2009) with the hydrostatic
   method: fourtakas     # correction of Fourtakas et al. (2019)
   delta: 0.1            # the standard coefficient of both papers
@@ -56,7 +56,7 @@ boundary:
   method: adami             # Adami, Hu & Adams (2012): the tank's solid and the box filled with
                             # wall particles that take the fluid's pressure (Monaghan & Kos forces
                             # held the fluid off the box: P1 plateau -15 %; README)
-  wall_viscosity: true      # seed eqs (29)-(31) between fluid and wall particles, free-slip
+  wall_viscosity: true      # [Monaghan 2002, eqs. 29-31] between fluid and wall particles, free-slip
 
 walls:
   - type: tank              # x along the tank, y across, z up; the top is open

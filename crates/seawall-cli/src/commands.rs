@@ -3,10 +3,11 @@
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use seawall_boundary::rigid::Kinematics;
 use seawall_boundary::{BodyDim, Dim};
 use seawall_case::{Case, CaseError};
-use seawall_fluid::Simulation;
+use seawall_fluid::{DensityMode, IntegratorKind, Simulation};
+
+use crate::describe::{gauge, motion, num};
 
 use seawall_run::assemble::{boundary_of, carve, particles_of, walls_of};
 use seawall_run::{RunError, RunOptions, RunReport};
@@ -47,11 +48,9 @@ fn report_run(name: &str, opts: &RunOptions, result: Result<RunReport, RunError>
                 r.particle_steps_per_second,
                 r.output_seconds
             );
-            if r.spilled_particles > 0 {
-                println!(
-                    "{} particles spilled out of an open tank and were taken out of the run",
-                    r.spilled_particles
-                );
+            match seawall_validate::run_summary::summarise(&opts.out) {
+                Ok(lines) => lines.iter().for_each(|l| println!("{l}")),
+                Err(e) => eprintln!("warning: the run's summary: {e}"),
             }
             println!("wrote {}", opts.out.display());
             ExitCode::SUCCESS
@@ -121,18 +120,31 @@ where
     println!("boundary particles: {}", boundary.len());
     println!(
         "dp = {} m, h = {} m ({} dp), kernel {:?}",
-        p.dp,
-        p.h,
-        p.h / p.dp,
+        num(p.dp),
+        num(p.h),
+        num(p.h / p.dp),
         p.kernel
     );
     println!(
-        "rho0 = {} kg/m^3, c0 = {:.4} m/s, gamma = {}, depth H = {} m",
-        p.rho0, p.c0, p.gamma, scene.depth
+        "rho0 = {} kg/m^3, c0 = {} m/s, gamma = {}, depth H = {} m",
+        num(p.rho0),
+        num(p.c0),
+        num(p.gamma),
+        num(scene.depth)
     );
     println!(
-        "alpha = {}, beta = {}, xsph eps = {}, density {:?}, integrator {:?}",
-        p.alpha, p.beta, p.xsph_eps, p.density, p.integrator
+        "alpha = {}, beta = {}, xsph eps = {}, density {}, integrator {}",
+        num(p.alpha),
+        num(p.beta),
+        num(p.xsph_eps),
+        match p.density {
+            DensityMode::Continuity => "from the continuity equation (eq 9)",
+            DensityMode::Summation => "by summation (eq 6)",
+        },
+        match p.integrator {
+            IntegratorKind::Leapfrog => "leapfrog (kick-drift-kick)",
+            IntegratorKind::PredictorCorrector => "predictor-corrector",
+        }
     );
     match p.variable_alpha {
         None => println!(
@@ -175,59 +187,58 @@ where
         );
     } else if scene.boundary.method == seawall_boundary::BoundaryMethod::MonaghanKos {
         println!(
-            "boundary: Monaghan & Kos (1999) wall force B Gamma(y/h) / y, B = {:.4} m^2/s^2",
-            scene.boundary.kos_scale
+            "boundary: Monaghan & Kos (1999) wall force B Gamma(y/h) / y, B = {} m^2/s^2",
+            num(scene.boundary.kos_scale)
         );
     } else {
         println!(
-            "boundary: {:?}, K = {:.4} m^2/s^2, spacing ratio {}",
-            scene.boundary.method, scene.boundary.k, scene.boundary.spacing_ratio
+            "boundary: Monaghan & Kajtar (2009) boundary particles, K = {} m^2/s^2, spacing \
+             ratio {}",
+            num(scene.boundary.k),
+            num(scene.boundary.spacing_ratio)
         );
     }
     for b in &boundary.bodies {
-        let motion = match &b.rigid.kinematics {
-            Kinematics::Prescribed { law, .. } => format!("prescribed: {law}"),
-            other => format!("{other:?}"),
-        };
         println!(
-            "body {}: mass {:.4} kg, {} boundary particles, {motion}",
+            "body {}: mass {} kg, {} boundary particles, {}",
             b.name,
-            b.rigid.mass,
+            num(b.rigid.mass),
             b.len(),
+            motion(&b.rigid.kinematics)
         );
     }
     if let Some(s) = &scene.sponge {
         println!(
             "sponge: a = -sigma(x) v, sigma rising as the square from 0 at x = {} m to {} 1/s \
              at x = {} m and beyond",
-            s.x_start, s.sigma_max, s.x_end
+            num(s.x_start),
+            num(s.sigma_max),
+            num(s.x_end)
         );
     }
     println!(
         "end time {} s, output every {} s, diagnostics every {} s, CFL {}",
-        scene.end_time, scene.output_interval, scene.diagnostics_interval, p.cfl
+        num(scene.end_time),
+        num(scene.output_interval),
+        num(scene.diagnostics_interval),
+        num(p.cfl)
     );
-    println!(
-        "first dt = {:.4e} s (about {:.0} steps)",
-        sim.dt,
-        scene.end_time / sim.dt
-    );
+    let steps = scene.end_time / sim.dt;
+    println!("first dt = {} s (about {steps:.0} steps)", num(sim.dt));
     let mib = |b: usize| b as f64 / (1024.0 * 1024.0);
     println!(
         "memory estimate: {:.1} MiB (the gauges' and diagnostics' rows of one output \
          interval included)",
         mib(seawall_run::records::estimate(&scene, bytes))
     );
+    let bodies: Vec<String> = boundary.bodies.iter().map(|b| b.name.clone()).collect();
     for g in &scene.gauges {
-        match &g.kind {
-            seawall_case::GaugeKind::Runup { samples, level } => println!(
-                "gauge {}: Runup {{ {} samples along the beach, level: {level} }}, every {} s",
-                g.name,
-                samples.len(),
-                g.interval
-            ),
-            kind => println!("gauge {}: {kind:?}, every {} s", g.name, g.interval),
-        }
+        println!(
+            "gauge {}: {}, every {} s",
+            g.name,
+            gauge(&g.kind, &bodies),
+            num(g.interval)
+        );
     }
     for w in seawall_run::advice::warnings(&scene) {
         println!("warning: {w}");
@@ -243,6 +254,14 @@ where
         for line in costs.lines() {
             println!("cost: {line}");
         }
+        println!(
+            "estimated run time: about {} of step loop on {} threads ({steps:.0} steps at the \
+             measured {} s each; the time step follows the flow, so take it as a guide), plus \
+             the relaxation and output",
+            seawall_run::progress::duration(steps * costs.per_step()),
+            rayon::current_num_threads(),
+            num(costs.per_step())
+        );
     }
     if let Some((target, sweep)) = &opts.target_error {
         let default = [

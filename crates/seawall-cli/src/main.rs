@@ -6,6 +6,7 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 mod commands;
+mod describe;
 
 use commands::CheckOptions;
 use seawall_run::active_wait::ActiveWait;

@@ -38,6 +38,11 @@ impl Costs {
         p.neighbour_search + p.fluid_interactions + p.boundary_forces + p.integration
     }
 
+    /// Wall time of one step [s]: the mean of the timed steps.
+    pub fn per_step(&self) -> f64 {
+        self.step_seconds() / self.steps.max(1) as f64
+    }
+
     /// The report's lines.
     pub fn lines(&self) -> Vec<String> {
         let total = self.step_seconds().max(1e-300);
@@ -49,7 +54,7 @@ impl Costs {
              {:.1} %, boundary forces (walls, bodies, sponge) {:.1} %, integration and checks \
              {:.1} %",
             self.steps,
-            total / self.steps.max(1) as f64,
+            self.per_step(),
             pct(p.neighbour_search),
             pct(p.fluid_interactions),
             pct(p.boundary_forces),

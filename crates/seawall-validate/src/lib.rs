@@ -15,6 +15,7 @@ pub mod metrics;
 pub mod reference;
 pub mod registry;
 pub mod report;
+pub mod run_summary;
 pub mod runner;
 pub mod solitary_runup;
 pub mod spec;

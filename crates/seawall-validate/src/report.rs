@@ -205,7 +205,11 @@ pub fn markdown(r: &Report) -> String {
             s,
             "| {} | {} | {} | {} | {} | {} | {:.1} s |",
             row.name,
-            row.spec.metric.as_deref().unwrap_or("—"),
+            row.spec
+                .metric
+                .as_deref()
+                .unwrap_or("—")
+                .replace('|', "\\|"),
             percent(row.error),
             percent(row.target),
             row.verdict.word(),
@@ -323,7 +327,7 @@ mod tests {
     fn spec(expect: Expect) -> Spec {
         Spec {
             title: "a tank".into(),
-            metric: Some("error (error)".into()),
+            metric: Some("|error| (error)".into()),
             target_key: Some("tolerance".into()),
             quick: Quick {
                 expect,
@@ -390,7 +394,9 @@ mod tests {
         };
         let md = markdown(&r);
         assert!(
-            md.contains("| wedge_entry_2d | error (error) | 2.00 % | 5.00 % | met | — | 2.0 s |"),
+            md.contains(
+                "| wedge_entry_2d | \\|error\\| (error) | 2.00 % | 5.00 % | met | — | 2.0 s |"
+            ),
             "{md}"
         );
         assert!(

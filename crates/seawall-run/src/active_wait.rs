@@ -3,8 +3,8 @@
 //! `GOMP_SPINCOUNT`).
 //!
 //! A rayon thread that finds no work sleeps after a few tens of microseconds, and waking it
-//! takes longer than a small loop: on the 2-core VM of `docs/performance.md` (2026-12-20,
-//! session 16) a loop of 2 × 50 µs took 35–44 µs on two threads right after another loop
+//! takes longer than a small loop: on the 2-core VM of `docs/performance-log.md` (2026-12-20)
+//! a loop of 2 × 50 µs took 35–44 µs on two threads right after another loop
 //! and 94–253 µs after 50–1000 µs of serial work, longer than on one thread (70–85 µs). A
 //! step has about fifteen such loops with serial work between them (the counting sort, the
 //! walls, the bodies, the time step), so a sleeping pool costs small scenes most of their

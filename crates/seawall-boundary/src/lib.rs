@@ -33,23 +33,7 @@ pub(crate) fn test_fluid<const D: usize>(
     c0: f64,
 ) -> seawall_fluid::FluidParams<D> {
     seawall_fluid::FluidParams {
-        dp,
-        h,
         kernel: seawall_fluid::KernelKind::WendlandC2,
-        rho0: 1000.0,
-        c0,
-        gamma: 7.0,
-        alpha: 0.1,
-        beta: 2.0,
-        balsara: false,
-        variable_alpha: None,
-        artificial_stress: None,
-        xsph_eps: 0.0,
-        density: seawall_fluid::DensityMode::Continuity,
-        density_diffusion: None,
-        gravity: [0.0; D],
-        cfl: 0.2,
-        integrator: seawall_fluid::IntegratorKind::Leapfrog,
-        density_band: 2.0,
+        ..seawall_fluid::FluidParams::new(dp, h, 1000.0, c0)
     }
 }

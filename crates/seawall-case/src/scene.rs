@@ -378,11 +378,7 @@ pub(crate) fn build<const D: usize>(
     let gravity: [f64; D] = std::array::from_fn(|a| s.gravity.get(a).copied().unwrap_or(0.0));
 
     let params = FluidParams {
-        dp: s.dp,
-        h: s.h_factor * s.dp,
         kernel: s.kernel,
-        rho0: s.rho0,
-        c0,
         gamma: s.gamma,
         alpha: s.alpha,
         beta: s.beta,
@@ -396,6 +392,7 @@ pub(crate) fn build<const D: usize>(
         cfl: s.cfl,
         integrator: s.integrator,
         density_band: s.density_band,
+        ..FluidParams::new(s.dp, s.h_factor * s.dp, s.rho0, c0)
     };
     Ok(Scene {
         name: s.name.clone(),

@@ -19,7 +19,7 @@ use seawall_fluid::grid::CellGrid;
 use seawall_fluid::kernel::{CubicSpline, Kernel, WendlandC2};
 use seawall_fluid::particles::Particles;
 use seawall_fluid::scheme::{Rates, fluid_rates};
-use seawall_fluid::{DensityMode, FluidParams, IntegratorKind, KernelKind, Vector};
+use seawall_fluid::{FluidParams, KernelKind, Vector};
 
 /// A deterministic pseudo-random number in [-0.5, 0.5).
 fn jitter(s: &mut u64) -> f64 {
@@ -37,24 +37,8 @@ fn thread_cpu_ns() -> Option<u64> {
 
 fn params<const D: usize>(dp: f64) -> FluidParams<D> {
     FluidParams {
-        dp,
-        h: 1.3 * dp,
         kernel: KernelKind::WendlandC2,
-        rho0: 1000.0,
-        c0: 20.0,
-        gamma: 7.0,
-        alpha: 0.1,
-        beta: 2.0,
-        balsara: false,
-        variable_alpha: None,
-        artificial_stress: None,
-        xsph_eps: 0.0,
-        density: DensityMode::Continuity,
-        density_diffusion: None,
-        gravity: [0.0; D],
-        cfl: 0.2,
-        integrator: IntegratorKind::Leapfrog,
-        density_band: 2.0,
+        ..FluidParams::new(dp, 1.3 * dp, 1000.0, 20.0)
     }
 }
 

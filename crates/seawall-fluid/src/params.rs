@@ -99,24 +99,19 @@ pub struct FluidParams<const D: usize> {
 }
 
 impl<const D: usize> FluidParams<D> {
-    /// Whether the viscosity needs a per-particle `alpha` (Balsara's switch or variable
-    /// `alpha`), and with it the SPH estimates of `div v` and `curl v`.
-    pub fn per_particle_alpha(&self) -> bool {
-        self.balsara || self.variable_alpha.is_some()
-    }
-}
-
-#[cfg(test)]
-impl<const D: usize> FluidParams<D> {
-    /// Water at dp = 1 cm, h = 1.3 dp, c0 = 10 m/s, no gravity, no XSPH: the unit tests'
-    /// common settings.
-    pub(crate) fn test_water() -> Self {
+    /// The settings for spacing `dp`, smoothing length `h`, reference density `rho0` and
+    /// speed of sound `c0`, the rest standard: the cubic spline, Tait exponent 7, `alpha` 0.1
+    /// and `beta` 2 without switches, no artificial stress, XSPH, density diffusion or
+    /// gravity, density by continuity, CFL 0.2, leapfrog, density band 2 (the case format's
+    /// defaults, but gravity). Set the others with the struct update syntax:
+    /// `FluidParams { gravity, ..FluidParams::new(dp, h, rho0, c0) }`.
+    pub fn new(dp: f64, h: f64, rho0: f64, c0: f64) -> Self {
         Self {
-            dp: 0.01,
-            h: 0.013,
+            dp,
+            h,
             kernel: KernelKind::CubicSpline,
-            rho0: 1000.0,
-            c0: 10.0,
+            rho0,
+            c0,
             gamma: 7.0,
             alpha: 0.1,
             beta: 2.0,
@@ -131,5 +126,20 @@ impl<const D: usize> FluidParams<D> {
             integrator: IntegratorKind::Leapfrog,
             density_band: 2.0,
         }
+    }
+
+    /// Whether the viscosity needs a per-particle `alpha` (Balsara's switch or variable
+    /// `alpha`), and with it the SPH estimates of `div v` and `curl v`.
+    pub fn per_particle_alpha(&self) -> bool {
+        self.balsara || self.variable_alpha.is_some()
+    }
+}
+
+#[cfg(test)]
+impl<const D: usize> FluidParams<D> {
+    /// Water at dp = 1 cm, h = 1.3 dp, c0 = 10 m/s, no gravity, no XSPH: the unit tests'
+    /// common settings.
+    pub(crate) fn test_water() -> Self {
+        Self::new(0.01, 0.013, 1000.0, 10.0)
     }
 }

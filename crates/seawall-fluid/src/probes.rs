@@ -323,7 +323,6 @@ impl<'a, const D: usize> Snapshot<'a, D> {
 mod tests {
     use super::*;
     use crate::eos::tait_density;
-    use crate::params::{DensityMode, IntegratorKind};
     use crate::particles::Particles;
 
     const G: f64 = 9.81;
@@ -375,24 +374,9 @@ mod tests {
         let mut gravity = [0.0; D];
         gravity[D - 1] = -G;
         let params = FluidParams {
-            dp,
-            h: 1.3 * dp,
             kernel,
-            rho0: RHO0,
-            c0,
-            gamma: 7.0,
-            alpha: 0.1,
-            beta: 2.0,
-            balsara: false,
-            variable_alpha: None,
-            artificial_stress: None,
-            xsph_eps: 0.0,
-            density: DensityMode::Continuity,
-            density_diffusion: None,
             gravity,
-            cfl: 0.2,
-            integrator: IntegratorKind::Leapfrog,
-            density_band: 2.0,
+            ..FluidParams::new(dp, 1.3 * dp, RHO0, c0)
         };
         let support = params.kernel.support_factor() * params.h;
         let (grid, order) = CellGrid::build(&particles.x, support);

@@ -35,7 +35,7 @@ use rayon::prelude::*;
 use seawall_fluid::eos::{tait_density, tait_sound_speed};
 use seawall_fluid::equations::{artificial_viscosity, momentum_factor, signal_velocity};
 use seawall_fluid::grid::CellGrid;
-use seawall_fluid::kernel::{CubicSpline, Gaussian, Kernel, WendlandC2};
+use seawall_fluid::kernel::Kernel;
 use seawall_fluid::selection::NearCandidates;
 use seawall_fluid::{FluidParams, FluidView, KernelKind, Vector};
 
@@ -184,11 +184,7 @@ impl<const D: usize> WallParticles<D> {
         if self.x.is_empty() {
             return;
         }
-        match self.kernel {
-            KernelKind::CubicSpline => self.add_rates_with::<CubicSpline>(fluid, acc, drho),
-            KernelKind::WendlandC2 => self.add_rates_with::<WendlandC2>(fluid, acc, drho),
-            KernelKind::Gaussian => self.add_rates_with::<Gaussian>(fluid, acc, drho),
-        }
+        seawall_fluid::with_kernel!(self.kernel, K => self.add_rates_with::<K>(fluid, acc, drho));
     }
 
     fn add_rates_with<K: Kernel>(

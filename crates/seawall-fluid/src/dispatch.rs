@@ -12,7 +12,7 @@
 use std::any::Any;
 
 use crate::grid::CellGrid;
-use crate::kernel::{CubicSpline, Gaussian, Kernel, KernelKind, WendlandC2};
+use crate::kernel::Kernel;
 use crate::scheme::{Rates, fluid_rates};
 use crate::{DensityMode, FluidParams, Vector};
 
@@ -51,11 +51,7 @@ fn fluid_pass_3d(inp: PassInputs<'_, 3>, out: &mut Rates<3>) {
 }
 
 fn by_kernel<const D: usize>(inp: PassInputs<'_, D>, out: &mut Rates<D>) {
-    match inp.params.kernel {
-        KernelKind::CubicSpline => by_terms::<CubicSpline, D>(inp, out),
-        KernelKind::WendlandC2 => by_terms::<WendlandC2, D>(inp, out),
-        KernelKind::Gaussian => by_terms::<Gaussian, D>(inp, out),
-    }
+    crate::with_kernel!(inp.params.kernel, K => by_terms::<K, D>(inp, out))
 }
 
 /// The variant of [`fluid_rates`] with exactly the terms `inp.params` switches on.

@@ -21,7 +21,7 @@ use crate::chunk_len;
 use crate::diagnostics::{Criterion, Validity, first_invalid, lift};
 use crate::dispatch::{PassInputs, fluid_pass};
 use crate::grid::CellGrid;
-use crate::kernel::{CubicSpline, Gaussian, Kernel, KernelKind, WendlandC2};
+use crate::kernel::Kernel;
 use crate::particles::{permute, permute_via, retain};
 use crate::scheme::{Rates, Switch, summation_density_pass};
 use crate::timestep::{largest_squared, stable_dt_of_maxima};
@@ -592,11 +592,7 @@ impl<const D: usize> Simulation<D> {
 
     fn summation_density(&mut self) {
         let t0 = Instant::now();
-        match self.params.kernel {
-            KernelKind::CubicSpline => self.summation_density_with::<CubicSpline>(),
-            KernelKind::WendlandC2 => self.summation_density_with::<WendlandC2>(),
-            KernelKind::Gaussian => self.summation_density_with::<Gaussian>(),
-        }
+        crate::with_kernel!(self.params.kernel, K => self.summation_density_with::<K>());
         self.phases.fluid_interactions += t0.elapsed().as_secs_f64();
     }
 

@@ -1,7 +1,8 @@
 //! Smoothing kernels `W(r, h)`, normalised in 2D and 3D (seed eq (2)).
 //!
-//! Each kernel is a zero-sized type implementing [`Kernel`], so the interaction loop is
-//! monomorphised per kernel; [`KernelKind`] names them for the case file.
+//! Each kernel is a type implementing [`Kernel`], so the interaction loop is monomorphised
+//! per kernel; [`KernelKind`] names them for the case file, and [`with_kernel!`] turns the
+//! name into the type, in one place.
 
 use std::f64::consts::PI;
 
@@ -19,22 +20,44 @@ pub enum KernelKind {
 impl KernelKind {
     /// Support radius in units of `h`.
     pub fn support_factor(self) -> f64 {
-        match self {
-            KernelKind::CubicSpline => CubicSpline::SUPPORT,
-            KernelKind::WendlandC2 => WendlandC2::SUPPORT,
-            KernelKind::Gaussian => Gaussian::SUPPORT,
-        }
+        crate::with_kernel!(self, K => K::SUPPORT)
     }
 
     /// `W(r, h)` in `dim` dimensions, dispatched at run time (for set-up and diagnostics;
     /// the hot loops use the [`Kernel`] types directly).
     pub fn w(self, dim: usize, r: f64, h: f64) -> f64 {
-        match self {
-            KernelKind::CubicSpline => CubicSpline::new(dim, h).w(r),
-            KernelKind::WendlandC2 => WendlandC2::new(dim, h).w(r),
-            KernelKind::Gaussian => Gaussian::new(dim, h).w(r),
-        }
+        crate::with_kernel!(self, K => K::new(dim, h).w(r))
     }
+}
+
+/// `with_kernel!(kind, K => body)` evaluates `body` with the type `K` standing for the
+/// [`Kernel`] that `kind`, a [`KernelKind`], names: one `match`, with `body` compiled once
+/// per kernel, so that code generic over `K` in it is monomorphised (no dynamic dispatch
+/// in the loops it calls). The one place a kernel chosen at run time becomes a type.
+///
+/// ```
+/// use seawall_fluid::{KernelKind, kernel::Kernel};
+/// let support = seawall_fluid::with_kernel!(KernelKind::Gaussian, K => K::SUPPORT);
+/// assert_eq!(support, 3.0);
+/// ```
+#[macro_export]
+macro_rules! with_kernel {
+    ($kind:expr, $k:ident => $body:expr) => {
+        match $kind {
+            $crate::KernelKind::CubicSpline => {
+                type $k = $crate::kernel::CubicSpline;
+                $body
+            }
+            $crate::KernelKind::WendlandC2 => {
+                type $k = $crate::kernel::WendlandC2;
+                $body
+            }
+            $crate::KernelKind::Gaussian => {
+                type $k = $crate::kernel::Gaussian;
+                $body
+            }
+        }
+    };
 }
 
 /// A radial smoothing kernel with its normalisation for one dimension and `h` baked in.

@@ -21,7 +21,7 @@ use crate::Vector;
 use crate::eos::tait_pressure;
 use crate::grid::CellGrid;
 use crate::integrate::Simulation;
-use crate::kernel::{CubicSpline, Gaussian, Kernel, KernelKind, WendlandC2};
+use crate::kernel::Kernel;
 use crate::params::FluidParams;
 
 /// The fluid fraction at which [`surface_elevation`] puts the free surface: half of the
@@ -213,26 +213,6 @@ pub fn surface_elevation<K: Kernel, const D: usize>(
     wet_below.map(|_| z_lo + n as f64 * dz)
 }
 
-/// Evaluates `$e` with `$k` bound to the kernel of snapshot `$s`.
-macro_rules! with_kernel {
-    ($s:expr, $k:ident => $e:expr) => {
-        match $s.params.kernel {
-            KernelKind::CubicSpline => {
-                let $k = CubicSpline::new(D, $s.params.h);
-                $e
-            }
-            KernelKind::WendlandC2 => {
-                let $k = WendlandC2::new(D, $s.params.h);
-                $e
-            }
-            KernelKind::Gaussian => {
-                let $k = Gaussian::new(D, $s.params.h);
-                $e
-            }
-        }
-    };
-}
-
 /// The fluid at one instant, as gauges read it: the positions, masses and densities of a
 /// [`Simulation`]'s particles in the [`CellGrid`] of its last sort (cell size the kernel
 /// support), borrowed, not copied; pressures from the densities by the Tait equation (seed
@@ -273,14 +253,20 @@ impl<'a, const D: usize> Snapshot<'a, D> {
 
     /// [`fluid_fraction`] with this snapshot's kernel.
     pub fn fluid_fraction(&self, point: &Vector<D>) -> f64 {
-        with_kernel!(self, k => fluid_fraction(k, self.grid, self.x, self.mass, self.rho, point))
+        let s = self;
+        crate::with_kernel!(s.params.kernel, K => {
+            fluid_fraction(K::new(D, s.params.h), s.grid, s.x, s.mass, s.rho, point)
+        })
     }
 
     /// [`pressure_at`] with this snapshot's kernel.
     pub fn pressure_at(&self, point: &Vector<D>, min_fraction: f64) -> Option<f64> {
         let s = self;
         let p = |b| s.pressure(b);
-        with_kernel!(s, k => pressure_at(k, s.grid, s.x, s.mass, s.rho, p, point, min_fraction))
+        crate::with_kernel!(s.params.kernel, K => {
+            let k = K::new(D, s.params.h);
+            pressure_at(k, s.grid, s.x, s.mass, s.rho, p, point, min_fraction)
+        })
     }
 
     /// Whether a fluid particle lies within `radius` of `point` (`radius` at most the
@@ -315,13 +301,17 @@ impl<'a, const D: usize> Snapshot<'a, D> {
         dz: f64,
     ) -> Option<f64> {
         let s = self;
-        with_kernel!(s, k => surface_elevation(k, s.grid, s.x, s.mass, s.rho, column, z_range, dz))
+        crate::with_kernel!(s.params.kernel, K => {
+            let k = K::new(D, s.params.h);
+            surface_elevation(k, s.grid, s.x, s.mass, s.rho, column, z_range, dz)
+        })
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::KernelKind;
     use crate::eos::tait_density;
     use crate::particles::Particles;
 

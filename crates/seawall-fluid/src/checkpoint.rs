@@ -14,7 +14,7 @@
 use std::io::{self, Read, Write};
 
 use crate::particles::Particles;
-use crate::scheme::Switch;
+use crate::scheme::{Rates, Switch};
 use crate::{FluidParams, Simulation, Vector};
 
 const MAGIC: &[u8; 12] = b"SEAWALLCKPT\0";
@@ -102,9 +102,26 @@ pub fn write<const D: usize>(
     settings_hash: u64,
     extra: &[u8],
 ) -> io::Result<()> {
-    let p = &sim.particles;
-    let r = &sim.rates;
-    let n = p.len();
+    // Every field by name, so that a new one does not compile until the layout has it (or
+    // says why not: the rest of the rates are evaluated anew after a restart).
+    let Particles {
+        x,
+        v,
+        rho,
+        mass,
+        id,
+        alpha,
+    } = &sim.particles;
+    let Rates {
+        acc,
+        drho,
+        xsph,
+        switch,
+        signal: _,
+        p_rho2: _,
+        alpha_eff: _,
+    } = &sim.rates;
+    let n = x.len();
     let mut out = Hashing {
         inner: &mut *w,
         hash: fnv1a(&[]),
@@ -115,8 +132,8 @@ pub fn write<const D: usize>(
     out.write_all(&settings_hash.to_le_bytes())?;
     out.write_all(&(n as u64).to_le_bytes())?;
     out.write_all(&sim.step.to_le_bytes())?;
-    for v in [sim.time, sim.dt, sim.dt_floor, p.mass] {
-        out.write_all(&v.to_le_bytes())?;
+    for t in [sim.time, sim.dt, sim.dt_floor, *mass] {
+        out.write_all(&t.to_le_bytes())?;
     }
     let vectors = |out: &mut Hashing<_>, a: &[Vector<D>]| {
         a.iter()
@@ -126,24 +143,24 @@ pub fn write<const D: usize>(
     let scalars = |out: &mut Hashing<_>, a: &[f64]| {
         a.iter().try_for_each(|c| out.write_all(&c.to_le_bytes()))
     };
-    vectors(&mut out, &p.x)?;
-    vectors(&mut out, &p.v)?;
-    scalars(&mut out, &p.rho)?;
-    p.id.iter()
+    vectors(&mut out, x)?;
+    vectors(&mut out, v)?;
+    scalars(&mut out, rho)?;
+    id.iter()
         .try_for_each(|i| out.write_all(&i.to_le_bytes()))?;
-    vectors(&mut out, &r.acc)?;
-    scalars(&mut out, &r.drho)?;
+    vectors(&mut out, acc)?;
+    scalars(&mut out, drho)?;
     // With XSPH off there are no corrections: zeros, so that the format does not change.
-    if r.xsph.is_empty() {
+    if xsph.is_empty() {
         let zero = 0.0f64.to_le_bytes();
-        (0..p.x.len() * D).try_for_each(|_| out.write_all(&zero))?;
+        (0..n * D).try_for_each(|_| out.write_all(&zero))?;
     } else {
-        vectors(&mut out, &r.xsph)?;
+        vectors(&mut out, xsph)?;
     }
-    out.write_all(&(p.alpha.len() as u64).to_le_bytes())?;
-    scalars(&mut out, &p.alpha)?;
-    out.write_all(&(r.switch.len() as u64).to_le_bytes())?;
-    for s in &r.switch {
+    out.write_all(&(alpha.len() as u64).to_le_bytes())?;
+    scalars(&mut out, alpha)?;
+    out.write_all(&(switch.len() as u64).to_le_bytes())?;
+    for s in switch {
         scalars(&mut out, &[s.balsara, s.dalpha])?;
     }
     out.write_all(&(extra.len() as u64).to_le_bytes())?;

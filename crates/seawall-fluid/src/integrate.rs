@@ -22,7 +22,7 @@ use crate::diagnostics::{Criterion, Validity, first_invalid, lift};
 use crate::dispatch::{PassInputs, fluid_pass};
 use crate::grid::CellGrid;
 use crate::kernel::Kernel;
-use crate::particles::{permute, permute_via, retain};
+use crate::particles::{Retain, permute, permute_via};
 use crate::scheme::{Rates, Switch, summation_density_pass};
 use crate::timestep::{largest_squared, stable_dt_of_maxima};
 use crate::{DensityMode, FluidParams, IntegratorKind, Particles, Vector};
@@ -303,13 +303,7 @@ impl<const D: usize> Simulation<D> {
         }
         self.particles.retain(&keep);
         self.grid.retain(&keep);
-        let r = &mut self.rates;
-        retain(&mut r.acc, &keep);
-        retain(&mut r.drho, &keep);
-        retain(&mut r.xsph, &keep);
-        retain(&mut r.p_rho2, &keep);
-        retain(&mut r.switch, &keep);
-        retain(&mut r.alpha_eff, &keep);
+        self.rates.for_each_particle_field_mut(&mut Retain(&keep));
     }
 
     /// Evaluate the rates at the initial state and the first time step, if not done yet.
@@ -565,19 +559,28 @@ impl<const D: usize> Simulation<D> {
         match self.params.integrator {
             IntegratorKind::Leapfrog => {
                 let (vectors, scalars) = (&mut self.v_pred, &mut self.rho_pred);
-                let p = &mut self.particles;
-                for field in [&mut p.x, &mut p.v, acc, &mut self.xsph_drift] {
+                // Every field by name (see `Particles::for_each_field_mut`), each through
+                // the buffer of its type.
+                let Particles {
+                    x,
+                    v,
+                    rho,
+                    mass: _,
+                    id,
+                    alpha,
+                } = &mut self.particles;
+                for field in [x, v, acc, &mut self.xsph_drift] {
                     permute_via(field, order, vectors);
                 }
-                for field in [&mut p.rho, &mut p.alpha, drho] {
+                for field in [rho, alpha, drho] {
                     permute_via(field, order, scalars);
                 }
                 // The ids through the cell keys, free now.
                 cells
                     .par_iter_mut()
                     .zip(order.par_iter())
-                    .for_each(|(c, &o)| *c = p.id[o as usize]);
-                p.id.copy_from_slice(cells);
+                    .for_each(|(c, &o)| *c = id[o as usize]);
+                id.copy_from_slice(cells);
             }
             IntegratorKind::PredictorCorrector => {
                 self.particles.permute(order);

@@ -47,22 +47,59 @@ impl<const D: usize> Particles<D> {
         self.x.is_empty()
     }
 
+    /// Apply `f` to every per-particle array (not `mass`, one number for all): the list of
+    /// them that [`Self::retain`] and [`Self::permute`] go through. The pattern names every
+    /// field, so that a new one does not compile until it is listed here (the checkpoint and
+    /// the leapfrog's sort, which treat each field its own way, name them the same way).
+    pub(crate) fn for_each_field_mut(&mut self, f: &mut impl FieldFn) {
+        let Self {
+            x,
+            v,
+            rho,
+            mass: _,
+            id,
+            alpha,
+        } = self;
+        f.apply(x);
+        f.apply(v);
+        f.apply(rho);
+        f.apply(id);
+        f.apply(alpha);
+    }
+
     /// Keep the particles `i` with `keep[i]`, in order (every field alike).
     pub fn retain(&mut self, keep: &[bool]) {
-        retain(&mut self.x, keep);
-        retain(&mut self.v, keep);
-        retain(&mut self.rho, keep);
-        retain(&mut self.id, keep);
-        retain(&mut self.alpha, keep);
+        self.for_each_field_mut(&mut Retain(keep));
     }
 
     /// Re-order every field so that new index `k` holds old index `order[k]`.
     pub fn permute(&mut self, order: &[u32]) {
-        permute(&mut self.x, order);
-        permute(&mut self.v, order);
-        permute(&mut self.rho, order);
-        permute(&mut self.id, order);
-        permute(&mut self.alpha, order);
+        self.for_each_field_mut(&mut Permute(order));
+    }
+}
+
+/// What is done to each per-particle array alike, whatever its element type
+/// ([`Particles::for_each_field_mut`], [`crate::scheme::Rates::for_each_particle_field_mut`]).
+pub(crate) trait FieldFn {
+    /// Act on one array.
+    fn apply<T: Copy + Send + Sync>(&mut self, field: &mut Vec<T>);
+}
+
+/// [`retain`] with these flags.
+pub(crate) struct Retain<'a>(pub &'a [bool]);
+
+impl FieldFn for Retain<'_> {
+    fn apply<T: Copy + Send + Sync>(&mut self, field: &mut Vec<T>) {
+        retain(field, self.0);
+    }
+}
+
+/// [`permute`] through this order.
+struct Permute<'a>(&'a [u32]);
+
+impl FieldFn for Permute<'_> {
+    fn apply<T: Copy + Send + Sync>(&mut self, field: &mut Vec<T>) {
+        permute(field, self.0);
     }
 }
 

@@ -20,6 +20,7 @@ use crate::equations::{
 };
 use crate::grid::CellGrid;
 use crate::kernel::Kernel;
+use crate::particles::FieldFn;
 use crate::selection::{LANES, PAD_X, coordinate_columns, select_within};
 use crate::{FluidParams, Vector};
 
@@ -49,6 +50,29 @@ pub struct Rates<const D: usize> {
     pub switch: Vec<Switch>,
     /// Scratch: each particle's viscosity coefficient in the last evaluation.
     pub alpha_eff: Vec<f64>,
+}
+
+impl<const D: usize> Rates<D> {
+    /// Apply `f` to every per-particle array (not `signal`, one entry per chunk): the list
+    /// of them that [`crate::Simulation::remove`] goes through. The pattern names every
+    /// field, so that a new one does not compile until it is placed here.
+    pub(crate) fn for_each_particle_field_mut(&mut self, f: &mut impl FieldFn) {
+        let Self {
+            acc,
+            drho,
+            xsph,
+            signal: _,
+            p_rho2,
+            switch,
+            alpha_eff,
+        } = self;
+        f.apply(acc);
+        f.apply(drho);
+        f.apply(xsph);
+        f.apply(p_rho2);
+        f.apply(switch);
+        f.apply(alpha_eff);
+    }
 }
 
 /// What the per-particle viscosity carries from one evaluation to the next.

@@ -45,13 +45,15 @@ mod resolve;
 mod scene;
 pub mod schema;
 mod series;
+mod settings;
 mod tree;
 
 use std::path::Path;
 
 pub use error::{CaseError, ErrorLocation};
-pub use scene::{CheckpointPolicy, Gauge, GaugeKind, Relaxation, Scene};
+pub use scene::{Gauge, GaugeKind, Relaxation, Scene};
 pub use schema::{CaseSpec, OutputField};
+pub use settings::CheckpointPolicy;
 
 use tree::{Node, Value};
 
@@ -60,7 +62,7 @@ use tree::{Node, Value};
 pub struct Case {
     file: String,
     spec: CaseSpec,
-    settings: resolve::Settings,
+    settings: settings::Settings,
 }
 
 impl Case {

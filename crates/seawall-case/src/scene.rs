@@ -7,8 +7,8 @@ use seawall_fluid::FluidParams;
 
 use crate::defaults;
 use crate::error::CaseError;
-use crate::resolve::{GaugeSetting, Region, Settings, Sound};
 use crate::schema::OutputField;
+use crate::settings::{CheckpointPolicy, GaugeSetting, GaugeSettings, Region, Settings, Sound};
 
 /// A damped settling phase before t = 0: the fluid is run for `duration` with `gates` added
 /// to the walls and every velocity multiplied by `exp(-dt / damping_time)` each step, so that
@@ -24,15 +24,6 @@ pub struct Relaxation {
     /// Whether the gates push with the Monaghan & Kos force on both sides
     /// (`gate_force: monaghan_kos`) rather than act as the case's walls do.
     pub repulsive_gates: bool,
-}
-
-/// When a run writes its checkpoint (whichever comes first).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct CheckpointPolicy {
-    /// A checkpoint every this many steps (>= 1); `None`: not by step count.
-    pub every_steps: Option<u64>,
-    /// A checkpoint every this many minutes of wall time (> 0, finite); `None`: not by time.
-    pub every_minutes: Option<f64>,
 }
 
 /// A gauge of a run: sampled at `t = 0` and then at the first step at or after each
@@ -297,9 +288,9 @@ pub(crate) fn build<const D: usize>(
         ));
     }
     let mut defaults_applied = s.defaults.clone();
-    let (positions, velocities) = fill::<D>(&s.regions, s.dp, file, max_points)?;
+    let (positions, velocities) = fill::<D>(&s.regions, s.fluid.dp, file, max_points)?;
 
-    let depth = match s.depth {
+    let depth = match s.fluid.depth {
         Some(h) => h,
         None => {
             let (lo, hi) =
@@ -309,7 +300,7 @@ pub(crate) fn build<const D: usize>(
                         let z = p.last().copied().unwrap_or(0.0);
                         (lo.min(z), hi.max(z))
                     });
-            let h = defaults::depth(lo, hi, s.dp);
+            let h = defaults::depth(lo, hi, s.fluid.dp);
             defaults_applied.push((
                 "fluid.depth".into(),
                 format!("{h} (vertical extent of the initial fluid)"),
@@ -317,8 +308,8 @@ pub(crate) fn build<const D: usize>(
             h
         }
     };
-    let g_abs = s.gravity.iter().map(|x| x * x).sum::<f64>().sqrt();
-    let c0 = match s.sound {
+    let g_abs = s.fluid.g_abs();
+    let c0 = match s.fluid.sound {
         Sound::Given(c0) => c0,
         Sound::Coef(coef) => {
             let c0 = defaults::sound_speed(coef, g_abs, depth);
@@ -331,14 +322,16 @@ pub(crate) fn build<const D: usize>(
     };
     // `boundary.k` is the force scale of the case's repulsive walls: Monaghan & Kajtar's K,
     // or the Monaghan & Kos force's scale (their 0.01 c0^2 when auto).
-    let kos = s.boundary_method == BoundaryMethod::MonaghanKos;
-    let kos_scale = match s.k {
+    let kos = s.boundary.method == BoundaryMethod::MonaghanKos;
+    let kos_scale = match s.boundary.k {
         Some(k) if kos => k,
         _ => monaghan_kos_scale(c0),
     };
-    let k =
-        s.k.unwrap_or_else(|| defaults::boundary_k(g_abs, depth, c0));
-    if s.k.is_none() {
+    let k = s
+        .boundary
+        .k
+        .unwrap_or_else(|| defaults::boundary_k(g_abs, depth, c0));
+    if s.boundary.k.is_none() {
         let recorded = if kos {
             format!("{kos_scale} (auto: 0.01 c0^2, Monaghan & Kos 1999)")
         } else if g_abs > 0.0 {
@@ -375,57 +368,57 @@ pub(crate) fn build<const D: usize>(
             repulsive_gates: r.repulsive_gates,
         }
     });
-    let gravity: [f64; D] = std::array::from_fn(|a| s.gravity.get(a).copied().unwrap_or(0.0));
+    let gravity: [f64; D] = std::array::from_fn(|a| s.fluid.gravity.get(a).copied().unwrap_or(0.0));
 
     let params = FluidParams {
-        kernel: s.kernel,
-        gamma: s.gamma,
-        alpha: s.alpha,
-        beta: s.beta,
-        balsara: s.balsara,
-        variable_alpha: s.variable_alpha,
-        artificial_stress: s.artificial_stress,
-        xsph_eps: s.xsph_eps,
-        density: s.density,
-        density_diffusion: s.density_diffusion,
+        kernel: s.fluid.kernel,
+        gamma: s.fluid.gamma,
+        alpha: s.fluid.alpha,
+        beta: s.fluid.beta,
+        balsara: s.fluid.balsara,
+        variable_alpha: s.fluid.variable_alpha,
+        artificial_stress: s.fluid.artificial_stress,
+        xsph_eps: s.fluid.xsph_eps,
+        density: s.fluid.density,
+        density_diffusion: s.fluid.density_diffusion,
         gravity,
-        cfl: s.cfl,
-        integrator: s.integrator,
-        density_band: s.density_band,
-        ..FluidParams::new(s.dp, s.h_factor * s.dp, s.rho0, c0)
+        cfl: s.time.cfl,
+        integrator: s.time.integrator,
+        density_band: s.limits.density_band,
+        ..FluidParams::new(s.fluid.dp, s.fluid.h_factor * s.fluid.dp, s.fluid.rho0, c0)
     };
     Ok(Scene {
         name: s.name.clone(),
         params,
-        mass: s.rho0 * s.dp.powi(D as i32),
+        mass: s.fluid.rho0 * s.fluid.dp.powi(D as i32),
         positions,
         velocities,
         walls: s.walls.clone(),
         bodies: s.bodies.clone(),
         boundary: BoundaryParams {
-            method: s.boundary_method,
-            spacing_ratio: s.spacing_ratio,
+            method: s.boundary.method,
+            spacing_ratio: s.boundary.spacing_ratio,
             k,
             kos_scale,
-            stop_on_penetration: s.stop_on_penetration,
-            wall_viscosity: s.wall_viscosity,
+            stop_on_penetration: s.limits.stop_on_penetration,
+            wall_viscosity: s.boundary.wall_viscosity,
         },
-        end_time: s.end,
-        output_interval: s.output_interval,
-        output_fields: s.output_fields.clone(),
+        end_time: s.time.end,
+        output_interval: s.output.interval,
+        output_fields: s.output.fields.clone(),
         depth,
         relaxation,
         checkpoint: s.checkpoint,
         gauges: s.gauges.iter().map(gauge).collect(),
         sponge: s.sponge,
-        diagnostics_interval: s.diagnostics_interval,
-        circulation_loops: s.circulation_loops.clone(),
+        diagnostics_interval: s.diagnostics.interval,
+        circulation_loops: s.diagnostics.circulation_loops.clone(),
         defaults_applied,
     })
 }
 
 /// The dimension-agnostic gauge `g` in `D` dimensions (its vectors have `D` entries).
-fn gauge<const D: usize>(g: &crate::resolve::GaugeSettings) -> Gauge<D> {
+fn gauge<const D: usize>(g: &GaugeSettings) -> Gauge<D> {
     let array = |v: &[f64]| std::array::from_fn(|a| v.get(a).copied().unwrap_or(0.0));
     Gauge {
         name: g.name.clone(),

@@ -40,6 +40,7 @@ pub mod bed;
 mod de;
 pub mod defaults;
 mod error;
+mod fill;
 pub mod geometry;
 mod resolve;
 mod scene;

@@ -201,8 +201,12 @@ pub const GAUGE_DZ_PER_DP: f64 = 0.25;
 /// Divisor of `c0^2` in the `boundary.k: auto` rule when gravity is zero, see [`boundary_k`].
 pub const K_NO_GRAVITY_DIVISOR: f64 = 100.0;
 
-/// At most this many lattice points are scanned per region (and kept in all): a guard against
-/// a typo in `dp` exhausting memory, not a limit of the solver.
+/// At most this many lattice points are scanned per region (and kept in all), and at most
+/// this many fluid particles (estimated from the regions' volumes, before anything is
+/// allocated) or run-up gauge samples may a case's `dp` give: a guard against a typo in
+/// `dp` exhausting memory, not a limit of the solver. A fixed number rather than the memory
+/// of this machine, so that a case checks the same on every machine (it is often checked
+/// on one and run on another); `2e8` particles take some 25 GB in 2D, 30 GB in 3D.
 pub const MAX_LATTICE_POINTS: f64 = 2.0e8;
 
 /// `gravity` for a dimension (2 or 3).

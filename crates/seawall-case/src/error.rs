@@ -68,3 +68,9 @@ impl fmt::Display for CaseError {
 }
 
 impl std::error::Error for CaseError {}
+
+/// `[0, -9.81]`.
+pub(crate) fn vec_text(v: &[f64]) -> String {
+    let parts: Vec<String> = v.iter().map(f64::to_string).collect();
+    format!("[{}]", parts.join(", "))
+}

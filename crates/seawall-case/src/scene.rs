@@ -264,25 +264,7 @@ pub(crate) fn build<const D: usize>(
             repulsive_gates: r.repulsive_gates,
         }
     });
-    let gravity: [f64; D] = std::array::from_fn(|a| s.fluid.gravity.get(a).copied().unwrap_or(0.0));
-
-    let params = FluidParams {
-        kernel: s.fluid.kernel,
-        gamma: s.fluid.gamma,
-        alpha: s.fluid.alpha,
-        beta: s.fluid.beta,
-        balsara: s.fluid.balsara,
-        variable_alpha: s.fluid.variable_alpha,
-        artificial_stress: s.fluid.artificial_stress,
-        xsph_eps: s.fluid.xsph_eps,
-        density: s.fluid.density,
-        density_diffusion: s.fluid.density_diffusion,
-        gravity,
-        cfl: s.time.cfl,
-        integrator: s.time.integrator,
-        density_band: s.limits.density_band,
-        ..FluidParams::new(s.fluid.dp, s.fluid.h_factor * s.fluid.dp, s.fluid.rho0, c0)
-    };
+    let params = s.fluid.params::<D>(c0, &s.time, &s.limits);
     Ok(Scene {
         name: s.name.clone(),
         params,

@@ -4,7 +4,7 @@
 
 use seawall_boundary::{BodySpec, Sponge, WallSpec};
 use seawall_fluid::waves::SolitaryWave;
-use seawall_fluid::{DensityMode, IntegratorKind, KernelKind};
+use seawall_fluid::{DensityMode, FluidParams, IntegratorKind, KernelKind};
 
 use crate::bed::{Bed, SurfaceIndex};
 use crate::error::{CaseError, ErrorLocation};
@@ -142,6 +142,50 @@ impl Shape {
         }
     }
 
+    /// The volume (the area in 2D) the shape holds, or an upper bound of it: the bounding
+    /// box of a `solid`; still water up to its level and the wave's crest, over the whole
+    /// box (the bed taken away nothing).
+    pub fn volume(&self) -> f64 {
+        let ball = |r: &[f64]| {
+            let product: f64 = r.iter().product();
+            if r.len() == 2 {
+                std::f64::consts::PI * product
+            } else {
+                4.0 / 3.0 * std::f64::consts::PI * product
+            }
+        };
+        match self {
+            Shape::Ball { center, radius } => ball(&vec![*radius; center.len()]),
+            Shape::Ellipsoid { semi_axes, .. } => ball(semi_axes),
+            Shape::Polygon { points } => {
+                let n = points.len();
+                let twice: f64 = (0..n)
+                    .map(|k| {
+                        let (a, b) = (points[k], points[(k + 1) % n]);
+                        a[0] * b[1] - b[0] * a[1]
+                    })
+                    .sum();
+                0.5 * twice.abs()
+            }
+            Shape::StillWater {
+                min,
+                max,
+                level,
+                wave,
+                ..
+            } => {
+                let d = min.len();
+                let top = level + wave.map_or(0.0, |(w, _)| w.height);
+                let depth = (top.min(max[d - 1]) - min[d - 1]).max(0.0);
+                (0..d - 1).map(|a| max[a] - min[a]).product::<f64>() * depth
+            }
+            Shape::Aabb { .. } | Shape::Solid { .. } => {
+                let (lo, hi) = self.bounds();
+                lo.iter().zip(&hi).map(|(l, h)| h - l).product()
+            }
+        }
+    }
+
     /// Lower and upper corners of the bounding box.
     pub fn bounds(&self) -> (Vec<f64>, Vec<f64>) {
         match self {
@@ -264,6 +308,35 @@ impl FluidSettings {
     /// The magnitude of gravity \[m/s^2\].
     pub fn g_abs(&self) -> f64 {
         norm(&self.gravity)
+    }
+
+    /// The fluid's parameters in `D` dimensions with the speed of sound `c0` and the CFL
+    /// number, integrator and density band of `time` and `limits`.
+    pub fn params<const D: usize>(
+        &self,
+        c0: f64,
+        time: &TimeSettings,
+        limits: &Limits,
+    ) -> FluidParams<D> {
+        let gravity: [f64; D] =
+            std::array::from_fn(|a| self.gravity.get(a).copied().unwrap_or(0.0));
+        FluidParams {
+            kernel: self.kernel,
+            gamma: self.gamma,
+            alpha: self.alpha,
+            beta: self.beta,
+            balsara: self.balsara,
+            variable_alpha: self.variable_alpha,
+            artificial_stress: self.artificial_stress,
+            xsph_eps: self.xsph_eps,
+            density: self.density,
+            density_diffusion: self.density_diffusion,
+            gravity,
+            cfl: time.cfl,
+            integrator: time.integrator,
+            density_band: limits.density_band,
+            ..FluidParams::new(self.dp, self.h_factor * self.dp, self.rho0, c0)
+        }
     }
 }
 

@@ -9,11 +9,12 @@ use std::path::Path;
 
 use super::Input;
 use super::ctx::{
-    Ctx, R, finite, num, or_default, points, positive, reject_extra, required, vec_text, vector,
+    Ctx, R, finite, num, or_default, points, positive, reject_extra, required, vector,
 };
 use super::walls::domain_box;
 use crate::de::{join, one_of};
 use crate::defaults;
+use crate::error::vec_text;
 use crate::schema::{BodyEntry, BodyShapeKind, LawEntry, LawType, MotionKind};
 use crate::series;
 use crate::settings::FluidSettings;

@@ -93,12 +93,6 @@ pub(super) fn num(x: &f64) -> String {
     x.to_string()
 }
 
-/// `[0, -9.81]`.
-pub(super) fn vec_text(v: &[f64]) -> String {
-    let parts: Vec<String> = v.iter().map(f64::to_string).collect();
-    format!("[{}]", parts.join(", "))
-}
-
 pub(super) fn finite(c: &Ctx, x: f64) -> R<f64> {
     if x.is_finite() {
         Ok(x)

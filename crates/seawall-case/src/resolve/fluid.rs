@@ -4,8 +4,9 @@
 use seawall_fluid::{DensityMode, KernelKind};
 
 use super::Input;
-use super::ctx::{R, in_range, non_negative, num, or_default, positive, vec_text, vector};
+use super::ctx::{R, in_range, non_negative, num, or_default, positive, vector};
 use crate::defaults;
+use crate::error::vec_text;
 use crate::schema::{DensityChoice, DiffusionChoice, KernelChoice};
 use crate::settings::{FluidSettings, Sound, norm};
 

@@ -6,11 +6,12 @@ use seawall_boundary::{BodySpec, WallSpec};
 use super::Input;
 use super::ctx::{
     Ctx, R, file_name, finite, non_negative, num, or_default, positive, reject_extra, required,
-    vec_text, vector,
+    vector,
 };
 use super::walls::domain_box;
 use crate::de::join;
 use crate::defaults;
+use crate::error::vec_text;
 use crate::schema::{GaugeColumn, GaugeEntry, GaugeType};
 use crate::settings::{GaugeSetting, GaugeSettings, Region, Shape};
 
@@ -308,7 +309,17 @@ fn gauge(
                     l
                 }
             };
-            let mut samples = samples_along(beach, defaults::RUNUP_SAMPLE_PER_DP * domain.dp);
+            let step = defaults::RUNUP_SAMPLE_PER_DP * domain.dp;
+            let n = sample_count(beach, step);
+            let cap = defaults::MAX_LATTICE_POINTS;
+            if n.is_nan() || n > cap {
+                return Err(wc.err(format!(
+                    "expected a beach of at most {cap:.0e} samples dp / 4 apart; walls[{i}] \
+                     gives {n:.1e} at dp = {:e}: is dp right?",
+                    domain.dp
+                )));
+            }
+            let mut samples = samples_along(beach, step);
             if let Some(range) = &g.beach {
                 let bc = c.key("beach");
                 let r = vector(&bc, range, 2)?;
@@ -372,6 +383,19 @@ fn gauge(
         interval,
         kind,
     })
+}
+
+/// How many points [`samples_along`] gives (as a float, which does not overflow).
+fn sample_count(points: &[[f64; 2]], step: f64) -> f64 {
+    let segments: f64 = points
+        .windows(2)
+        .map(|s| {
+            ((s[1][0] - s[0][0]).hypot(s[1][1] - s[0][1]) / step)
+                .ceil()
+                .max(1.0)
+        })
+        .sum();
+    1.0 + segments
 }
 
 /// Points along the polyline `points` at most `step` apart, its vertices included, in order.

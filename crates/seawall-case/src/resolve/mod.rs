@@ -9,10 +9,11 @@
 //! [`resolve`] calls them (the order errors and defaults are reported in): [`fluid`]
 //! (`resolution` to `density_diffusion`), [`run`] (`time`, `output`, `limits`,
 //! `relaxation`, `checkpoint`, `diagnostics`), [`walls`] (`boundary`, `walls`, `sponge`),
-//! [`bodies`], [`regions`] and [`gauges`]; [`ctx`] holds the cursor and the checks of single
-//! values they share.
+//! [`bodies`], [`regions`] and [`gauges`], with the fill's size checked between the last
+//! two ([`budget`]); [`ctx`] holds the cursor and the checks of single values they share.
 
 mod bodies;
+mod budget;
 mod ctx;
 mod fluid;
 mod gauges;
@@ -68,6 +69,8 @@ pub(crate) fn resolve(spec: &CaseSpec, root: &Node, file: &str) -> R<Settings> {
     let relaxation = run::relaxation(&i, df)?;
     let checkpoint = run::checkpoint(&i, df)?;
     let regions = regions::regions(&i, &fluid, df)?;
+    let run = (&time, &limits, relaxation.is_some());
+    budget::particle_budget(&i, &fluid, run, &regions)?;
     let (interval, end) = (output.interval, time.end);
     let gauges = gauges::gauges(
         &i,

@@ -5,13 +5,12 @@ use seawall_fluid::waves::SolitaryWave;
 use std::path::Path;
 
 use super::Input;
-use super::ctx::{
-    Ctx, R, finite, min_max, pair, points, positive, reject_extra, required, vec_text, vector,
-};
+use super::ctx::{Ctx, R, finite, min_max, pair, points, positive, reject_extra, required, vector};
 use super::walls::{geometry_path, polyline};
 use crate::bed::{Bed, SurfaceIndex};
 use crate::de::one_of;
 use crate::defaults;
+use crate::error::vec_text;
 use crate::geometry;
 use crate::schema::{RegionEntry, ShapeKind, VelocitySpec, WaveType};
 use crate::settings::{FluidSettings, Region, Shape};

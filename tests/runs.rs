@@ -385,7 +385,18 @@ fn fluid_outside_the_tank_is_refused_before_the_run() {
         "resolution.dp=0.005715",
         "fluid_regions[0].max=[0.4, 0.1143]",
     ];
-    let scene = case("dam_break_2d.yaml", &sets).build::<2>().unwrap();
+    // The scene build refuses it, at the region.
+    let err = case("dam_break_2d.yaml", &sets)
+        .build::<2>()
+        .unwrap_err()
+        .to_string();
+    assert!(
+        err.contains(":77:5: fluid_regions[0]: 200 of its 1400 particles lie outside the tank"),
+        "{err}"
+    );
+    // So does the run, for a scene moved after it was built.
+    let mut scene = case("dam_break_2d.yaml", &sets[..1]).build::<2>().unwrap();
+    scene.positions[0][0] = 0.4;
     let err = refusal(&scene);
     assert!(err.contains("start outside the tank"), "{err}");
 }

@@ -112,6 +112,21 @@ impl SurfaceIndex {
 }
 
 impl Bed {
+    /// The horizontal bounding box of the bed: its `x` range in 2D, `x` and `y` in 3D.
+    pub fn extent(&self) -> (Vec<f64>, Vec<f64>) {
+        match self {
+            Bed::Profile(points) => {
+                let xs = points.iter().map(|p| p[0]);
+                let lo = xs.clone().fold(f64::INFINITY, f64::min);
+                (vec![lo], vec![xs.fold(f64::NEG_INFINITY, f64::max)])
+            }
+            Bed::Surface(index) => {
+                let (lo, hi) = index.bounds();
+                (lo[..2].to_vec(), hi[..2].to_vec())
+            }
+        }
+    }
+
     /// The highest elevation of the bed on the vertical line through `p` (its horizontal
     /// coordinates; the last one is ignored), and the vertical component of the bed's unit
     /// normal there (1 on a flat bed); `None` where the bed does not reach below `p`'s

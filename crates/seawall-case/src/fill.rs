@@ -1,13 +1,20 @@
-//! The particle fill: the fluid regions on the global lattice `(i + 1/2) dp`.
+//! The particle fill: the fluid regions on the global lattice `(i + 1/2) dp`, each checked
+//! against the tanks of the walls as it is filled.
 
-use crate::error::CaseError;
-use crate::settings::Region;
+use seawall_boundary::WallSpec;
+
+use crate::bed::Bed;
+use crate::error::{CaseError, vec_text};
+use crate::settings::{Region, Shape};
 
 /// Fills the regions on the global lattice `(i + 1/2) dp`: a point belongs to the first
-/// region that contains it. Returns positions and velocities.
+/// region that contains it. Returns positions and velocities. A region whose particles
+/// lie outside a tank of `walls` ([`outside_tanks`]), or that yields none, is an error at
+/// the region.
 #[allow(clippy::type_complexity)]
 pub(crate) fn fill<const D: usize>(
     regions: &[Region],
+    walls: &[WallSpec],
     dp: f64,
     file: &str,
     max_points: f64,
@@ -85,6 +92,8 @@ pub(crate) fn fill<const D: usize>(
         if positions.len() == before {
             let why = if covered_by_earlier {
                 "all its lattice points already belong to earlier regions".to_owned()
+            } else if let Some(why) = why_no_water(&region.shape, walls, dp) {
+                why
             } else {
                 format!(
                     "it contains no lattice point (points sit at (i + 1/2) * dp, dp = {dp}); it \
@@ -94,6 +103,9 @@ pub(crate) fn fill<const D: usize>(
             return Err(region
                 .place
                 .err(file, format!("the region yields no particles: {why}")));
+        }
+        if let Some(why) = outside_tanks(&positions[before..], walls) {
+            return Err(region.place.err(file, why));
         }
         if positions.len() as f64 > max_points {
             return Err(region.place.err(
@@ -106,4 +118,116 @@ pub(crate) fn fill<const D: usize>(
         }
     }
     Ok((positions, velocities))
+}
+
+/// Why some of a region's `particles` lie outside a tank of `walls`, if they do: how many,
+/// where, and which tank. A particle is outside a tank beyond its faces, or above its top
+/// if it is closed; above an open tank's walls it is the tank's (as the run counts it,
+/// `Walls::escaped` of `seawall-boundary`). The faces are those of the case file, not the
+/// first row of `adami` wall particles behind them, which the run's check allows for.
+fn outside_tanks<const D: usize>(particles: &[[f64; D]], walls: &[WallSpec]) -> Option<String> {
+    walls.iter().enumerate().find_map(|(w, wall)| {
+        let WallSpec::Tank { min, max, open_top } = wall else {
+            return None;
+        };
+        let open = |a: usize| *open_top && a == D - 1;
+        let outside = |p: &&[f64; D]| {
+            let held = (0..D).all(|a| min[a] <= p[a] && (p[a] <= max[a] || open(a)));
+            let spilled = *open_top && p[D - 1] > max[D - 1];
+            !(held || spilled)
+        };
+        let (mut n, mut lo, mut hi) = (0, [f64::INFINITY; D], [f64::NEG_INFINITY; D]);
+        for p in particles.iter().filter(outside) {
+            n += 1;
+            for a in 0..D {
+                lo[a] = lo[a].min(p[a]);
+                hi[a] = hi[a].max(p[a]);
+            }
+        }
+        (n > 0).then(|| {
+            format!(
+                "{n} of its {} particles lie outside the tank walls[{w}] ({} to {}{}), from {} \
+                 to {}: move the region inside the walls",
+                particles.len(),
+                vec_text(min),
+                vec_text(max),
+                if *open_top { ", open top" } else { "" },
+                vec_text(&lo),
+                vec_text(&hi)
+            )
+        })
+    })
+}
+
+/// Why still water (`shape`) holds no lattice point at `dp`, where a reason is found: its
+/// box lies outside a tank of `walls`, or beyond its bed, or its bed lies above its level
+/// (less the clearance) wherever the box reaches; `None` for other shapes and reasons.
+fn why_no_water(shape: &Shape, walls: &[WallSpec], dp: f64) -> Option<String> {
+    let Shape::StillWater {
+        min,
+        max,
+        level,
+        bed,
+        clearance,
+        ..
+    } = shape
+    else {
+        return None;
+    };
+    let d = min.len();
+    let boxed = format!("its box, {} to {},", vec_text(min), vec_text(max));
+    for (w, wall) in walls.iter().enumerate() {
+        if let WallSpec::Tank {
+            min: t_lo,
+            max: t_hi,
+            ..
+        } = wall
+            && (0..d).any(|a| max[a] <= t_lo[a] || min[a] >= t_hi[a])
+        {
+            return Some(format!(
+                "{boxed} lies outside the tank walls[{w}], {} to {}",
+                vec_text(t_lo),
+                vec_text(t_hi)
+            ));
+        }
+    }
+    let (b_lo, b_hi) = bed.extent();
+    if let Some(a) = (0..d - 1).find(|&a| max[a] <= b_lo[a] || min[a] >= b_hi[a]) {
+        let axis = ["x", "y"][a];
+        return Some(format!(
+            "{boxed} spans {axis} from {} to {}, beyond its bed, which spans {axis} from {} to \
+             {}: the water must lie over its bed",
+            min[a], max[a], b_lo[a], b_hi[a]
+        ));
+    }
+    let (z, at) = lowest_bed(bed, &min[..d - 1], &max[..d - 1], dp)?;
+    (z + clearance >= *level).then(|| {
+        format!(
+            "the region lies below its bed: the lowest point of the bed under {boxed} z = {z} \
+             at {}, is not below the level {level} by the clearance dp / 2 = {clearance}",
+            vec_text(&at)
+        )
+    })
+}
+
+/// The lowest elevation of `bed` over the horizontal box `lo`..`hi` and where it is, among
+/// columns at most `dp` apart (and at most 1000 along an axis); `None` where the bed does not
+/// reach under any of them.
+fn lowest_bed(bed: &Bed, lo: &[f64], hi: &[f64], dp: f64) -> Option<(f64, Vec<f64>)> {
+    let n: Vec<usize> = (0..lo.len())
+        .map(|a| ((hi[a] - lo[a]) / dp).ceil().clamp(1.0, 1000.0) as usize)
+        .collect();
+    let at = |a: usize, k: usize| lo[a] + (k as f64 + 0.5) * (hi[a] - lo[a]) / n[a] as f64;
+    let columns = n.iter().product::<usize>();
+    (0..columns)
+        .filter_map(|c| {
+            let mut p: Vec<f64> = (0..lo.len())
+                .map(|a| at(a, c / n[..a].iter().product::<usize>() % n[a]))
+                .collect();
+            p.push(0.0);
+            let (z, _) = bed.height(&p)?;
+            p.pop();
+            Some((z, p))
+        })
+        .min_by(|a, b| a.0.total_cmp(&b.0))
 }

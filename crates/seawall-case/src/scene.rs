@@ -184,7 +184,7 @@ pub(crate) fn build<const D: usize>(
         ));
     }
     let mut defaults_applied = s.defaults.clone();
-    let (positions, velocities) = fill::<D>(&s.regions, s.fluid.dp, file, max_points)?;
+    let (positions, velocities) = fill::<D>(&s.regions, &s.walls, s.fluid.dp, file, max_points)?;
 
     let depth = match s.fluid.depth {
         Some(h) => h,

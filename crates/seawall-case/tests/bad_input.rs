@@ -1,6 +1,7 @@
 //! Input that used to panic, exhaust memory or give a misleading error is refused with an
 //! error that names the file, line and field: a `dp` too small for the regions (or for a
-//! run-up gauge's beach).
+//! run-up gauge's beach), fluid regions outside the tank, still water outside its walls or
+//! below its bed.
 
 use std::path::{Path, PathBuf};
 
@@ -140,4 +141,92 @@ fn a_dp_that_is_not_a_positive_number_is_refused() {
             )
         );
     }
+}
+
+#[test]
+fn fluid_regions_outside_the_tank_are_refused_at_the_region() {
+    // Used to build, and the run to stop with "4500 fluid particles start outside the
+    // tank", naming neither the region nor a line.
+    let sets = [
+        "resolution.dp=0.005715",
+        "fluid_regions[0].max=[0.4, 0.1143]",
+    ];
+    let e = error_of("cases/dam_break_2d.yaml", &sets);
+    let file = repo("cases/dam_break_2d.yaml").display().to_string();
+    assert_eq!(
+        e,
+        format!(
+            "{file}:77:5: fluid_regions[0]: 200 of its 1400 particles lie outside the tank \
+             walls[0] ([0, 0] to [0.3429, 0.1715], open top), from [0.3457575, 0.0028575] to \
+             [0.39719249999999995, 0.11144249999999999]: move the region inside the walls"
+        )
+    );
+}
+
+/// A 2D case with a closed tank `[0, 0]` to `[1, 0.5]` and the fluid region `region`.
+fn in_closed_tank(region: &str) -> String {
+    format!(
+        "version: 1\ndimension: 2\nresolution: {{ dp: 0.01 }}\ntime: {{ end: 0.5 }}\nwalls:\n  \
+         - {{ type: tank, min: [0, 0], max: [1, 0.5], open_top: false }}\nfluid_regions:\n  \
+         - {{ shape: rectangle, min: [0, 0], max: [0.2, 0.2] }}\n  - {region}\n"
+    )
+}
+
+#[test]
+fn fluid_above_a_closed_tank_is_refused_above_an_open_one_is_not() {
+    let above = "{ shape: circle, center: [0.5, 0.6], radius: 0.05 }";
+    assert_eq!(
+        error_of_text(&in_closed_tank(above)),
+        "t.yaml:9:5: fluid_regions[1]: 80 of its 80 particles lie outside the tank walls[0] \
+         ([0, 0] to [1, 0.5]), from [0.455, 0.555] to [0.545, 0.645]: move the region inside \
+         the walls"
+    );
+    // A drop above an open tank falls into it.
+    let open = in_closed_tank(above).replace("open_top: false", "open_top: true");
+    let case = parse_str(&open, "t.yaml", &[]).unwrap();
+    assert_eq!(built(&case).unwrap(), 20 * 20 + 80);
+}
+
+/// A 2D case whose only fluid is still water in the box `[x0, 0]` to `[x1, 1]` at `level`
+/// over the bed `bed_points`, with the walls `walls`.
+fn still_water(walls: &str, (x0, x1): (f64, f64), level: f64, bed_points: &str) -> String {
+    format!(
+        "version: 1\ndimension: 2\nresolution: {{ dp: 0.01 }}\nfluid: {{ depth: 0.3 }}\n\
+         time: {{ end: 0.5 }}\nwalls:\n  - {walls}\nfluid_regions:\n  - shape: still_water\n    \
+         min: [{x0}, 0]\n    max: [{x1}, 1]\n    level: {level}\n    bed: {{ points: {bed_points} }}\n"
+    )
+}
+
+#[test]
+fn still_water_outside_the_tank_says_so() {
+    // Used to be "it contains no lattice point (...); it is smaller than dp or lies between
+    // lattice points".
+    let tank = "{ type: tank, min: [0, 0], max: [1, 1] }";
+    assert_eq!(
+        error_of_text(&still_water(tank, (2.0, 3.0), 0.3, "[[0, 0], [1, 0]]")),
+        "t.yaml:9:5: fluid_regions[0]: the region yields no particles: its box, [2, 0] to \
+         [3, 1], lies outside the tank walls[0], [0, 0] to [1, 1]"
+    );
+}
+
+#[test]
+fn still_water_beyond_its_bed_says_so() {
+    let flume = "{ type: polyline, points: [[0, 1], [0, 0], [1, 0]] }";
+    assert_eq!(
+        error_of_text(&still_water(flume, (2.0, 3.0), 0.3, "[[0, 0], [1, 0]]")),
+        "t.yaml:9:5: fluid_regions[0]: the region yields no particles: its box, [2, 0] to \
+         [3, 1], spans x from 2 to 3, beyond its bed, which spans x from 0 to 1: the water \
+         must lie over its bed"
+    );
+}
+
+#[test]
+fn still_water_below_its_bed_says_so() {
+    let flume = "{ type: polyline, points: [[0, 1], [0, 0.5], [1, 0.5]] }";
+    assert_eq!(
+        error_of_text(&still_water(flume, (0.0, 1.0), 0.3, "[[0, 0.5], [1, 0.5]]")),
+        "t.yaml:9:5: fluid_regions[0]: the region yields no particles: the region lies below \
+         its bed: the lowest point of the bed under its box, [0, 0] to [1, 1], z = 0.5 at \
+         [0.005], is not below the level 0.3 by the clearance dp / 2 = 0.005"
+    );
 }

@@ -93,8 +93,8 @@ impl Case {
     }
 
     /// Fills the fluid regions and resolves what depends on the fill (`fluid.depth`, `c0`
-    /// from `coef_sound`, `boundary.k: auto`). Fails if `D` is not [`Case::dimension`], or
-    /// if a region yields no particles.
+    /// from `coef_sound`, `boundary.k: auto`). Fails if `D` is not [`Case::dimension`], if
+    /// a region yields no particles, or if some of them lie outside a tank of the walls.
     pub fn build<const D: usize>(&self) -> Result<Scene<D>, CaseError> {
         self.build_within::<D>(defaults::MAX_LATTICE_POINTS)
     }

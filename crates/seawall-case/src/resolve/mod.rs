@@ -69,8 +69,8 @@ pub(crate) fn resolve(spec: &CaseSpec, root: &Node, file: &str) -> R<Settings> {
     let relaxation = run::relaxation(&i, df)?;
     let checkpoint = run::checkpoint(&i, df)?;
     let regions = regions::regions(&i, &fluid, df)?;
-    let run = (&time, &limits, relaxation.is_some());
-    budget::particle_budget(&i, &fluid, run, &regions)?;
+    let memory_settings = (&time, &limits, relaxation.is_some());
+    budget::particle_budget(&i, &fluid, memory_settings, &regions)?;
     let (interval, end) = (output.interval, time.end);
     let gauges = gauges::gauges(
         &i,

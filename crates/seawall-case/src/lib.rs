@@ -40,18 +40,21 @@ pub mod bed;
 mod de;
 pub mod defaults;
 mod error;
+mod fill;
 pub mod geometry;
 mod resolve;
 mod scene;
 pub mod schema;
 mod series;
+mod settings;
 mod tree;
 
 use std::path::Path;
 
 pub use error::{CaseError, ErrorLocation};
-pub use scene::{CheckpointPolicy, Gauge, GaugeKind, Relaxation, Scene};
+pub use scene::{Gauge, GaugeKind, Relaxation, Scene};
 pub use schema::{CaseSpec, OutputField};
+pub use settings::CheckpointPolicy;
 
 use tree::{Node, Value};
 
@@ -60,7 +63,7 @@ use tree::{Node, Value};
 pub struct Case {
     file: String,
     spec: CaseSpec,
-    settings: resolve::Settings,
+    settings: settings::Settings,
 }
 
 impl Case {
@@ -90,8 +93,8 @@ impl Case {
     }
 
     /// Fills the fluid regions and resolves what depends on the fill (`fluid.depth`, `c0`
-    /// from `coef_sound`, `boundary.k: auto`). Fails if `D` is not [`Case::dimension`], or
-    /// if a region yields no particles.
+    /// from `coef_sound`, `boundary.k: auto`). Fails if `D` is not [`Case::dimension`], if
+    /// a region yields no particles, or if some of them lie outside a tank of the walls.
     pub fn build<const D: usize>(&self) -> Result<Scene<D>, CaseError> {
         self.build_within::<D>(defaults::MAX_LATTICE_POINTS)
     }

@@ -1,5 +1,5 @@
-//! Building a [`Scene`]: the particle fill and the values that depend on it. Geometry and
-//! bookkeeping only, no physics.
+//! Building a [`Scene`]: the particle fill ([`crate::fill`]) and the values that depend on
+//! it. Geometry and bookkeeping only, no physics.
 
 use seawall_boundary::repulsive::monaghan_kos_scale;
 use seawall_boundary::{BodySpec, BoundaryMethod, BoundaryParams, Sponge, WallSpec};
@@ -7,8 +7,9 @@ use seawall_fluid::FluidParams;
 
 use crate::defaults;
 use crate::error::CaseError;
-use crate::resolve::{GaugeSetting, Region, Settings, Sound};
+use crate::fill::fill;
 use crate::schema::OutputField;
+use crate::settings::{CheckpointPolicy, GaugeSetting, GaugeSettings, Settings, Sound};
 
 /// A damped settling phase before t = 0: the fluid is run for `duration` with `gates` added
 /// to the walls and every velocity multiplied by `exp(-dt / damping_time)` each step, so that
@@ -24,15 +25,6 @@ pub struct Relaxation {
     /// Whether the gates push with the Monaghan & Kos force on both sides
     /// (`gate_force: monaghan_kos`) rather than act as the case's walls do.
     pub repulsive_gates: bool,
-}
-
-/// When a run writes its checkpoint (whichever comes first).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct CheckpointPolicy {
-    /// A checkpoint every this many steps (>= 1); `None`: not by step count.
-    pub every_steps: Option<u64>,
-    /// A checkpoint every this many minutes of wall time (> 0, finite); `None`: not by time.
-    pub every_minutes: Option<f64>,
 }
 
 /// A gauge of a run: sampled at `t = 0` and then at the first step at or after each
@@ -167,111 +159,6 @@ pub struct Scene<const D: usize> {
     pub defaults_applied: Vec<(String, String)>,
 }
 
-/// Fills the regions on the global lattice `(i + 1/2) dp`: a point belongs to the first
-/// region that contains it. Returns positions and velocities.
-#[allow(clippy::type_complexity)]
-pub(crate) fn fill<const D: usize>(
-    regions: &[Region],
-    dp: f64,
-    file: &str,
-    max_points: f64,
-) -> Result<(Vec<[f64; D]>, Vec<[f64; D]>), CaseError> {
-    let mut positions: Vec<[f64; D]> = Vec::new();
-    let mut velocities: Vec<[f64; D]> = Vec::new();
-    for (r, region) in regions.iter().enumerate() {
-        let (lo, hi) = region.shape.bounds();
-        let mut first = [0i64; D];
-        let mut count = [0i64; D];
-        let mut total = 1.0f64;
-        for a in 0..D {
-            let (l, h) = (
-                lo.get(a).copied().unwrap_or(0.0),
-                hi.get(a).copied().unwrap_or(0.0),
-            );
-            // Lattice indices whose points (i + 1/2) dp may fall in [l, h], with a margin.
-            let i0 = (l / dp - 0.5).floor() - 1.0;
-            let i1 = (h / dp - 0.5).ceil() + 1.0;
-            if !(i0.abs() < 1e15 && i1.abs() < 1e15) {
-                return Err(region.place.err(
-                    file,
-                    format!("the region lies too far from the origin for dp = {dp}"),
-                ));
-            }
-            first[a] = i0 as i64;
-            count[a] = (i1 - i0) as i64 + 1;
-            total *= count[a] as f64;
-        }
-        if total > max_points {
-            return Err(region.place.err(
-                file,
-                format!(
-                    "the region spans {total:.3e} lattice points at dp = {dp}, more than the \
-                     {:.0e} allowed; is dp right?",
-                    max_points
-                ),
-            ));
-        }
-        let before = positions.len();
-        let mut covered_by_earlier = false;
-        let mut idx = first;
-        'lattice: loop {
-            let p: [f64; D] = std::array::from_fn(|a| (idx[a] as f64 + 0.5) * dp);
-            if region.shape.contains(&p) {
-                if regions[..r].iter().any(|q| q.shape.contains(&p)) {
-                    covered_by_earlier = true;
-                } else {
-                    positions.push(p);
-                    velocities.push(std::array::from_fn(|i| {
-                        let row = region.gradient.get(i);
-                        let gx: f64 = (0..D)
-                            .map(|j| row.and_then(|g| g.get(j)).copied().unwrap_or(0.0) * p[j])
-                            .sum();
-                        region.v0.get(i).copied().unwrap_or(0.0)
-                            + gx
-                            + region.shape.own_velocity(&p, i)
-                    }));
-                }
-            }
-            // Next index, last axis fastest (lexicographic order).
-            let mut a = D;
-            loop {
-                if a == 0 {
-                    break 'lattice;
-                }
-                a -= 1;
-                idx[a] += 1;
-                if idx[a] < first[a] + count[a] {
-                    break;
-                }
-                idx[a] = first[a];
-            }
-        }
-        if positions.len() == before {
-            let why = if covered_by_earlier {
-                "all its lattice points already belong to earlier regions".to_owned()
-            } else {
-                format!(
-                    "it contains no lattice point (points sit at (i + 1/2) * dp, dp = {dp}); it \
-                     is smaller than dp or lies between lattice points"
-                )
-            };
-            return Err(region
-                .place
-                .err(file, format!("the region yields no particles: {why}")));
-        }
-        if positions.len() as f64 > max_points {
-            return Err(region.place.err(
-                file,
-                format!(
-                    "more than {:.0e} particles in all; is dp right?",
-                    max_points
-                ),
-            ));
-        }
-    }
-    Ok((positions, velocities))
-}
-
 /// `n` acoustic crossings of the depth, as a rule: `10 depth / c0`, `depth / c0`.
 fn crossings(n: f64) -> String {
     if n == 1.0 {
@@ -297,9 +184,9 @@ pub(crate) fn build<const D: usize>(
         ));
     }
     let mut defaults_applied = s.defaults.clone();
-    let (positions, velocities) = fill::<D>(&s.regions, s.dp, file, max_points)?;
+    let (positions, velocities) = fill::<D>(&s.regions, &s.walls, s.fluid.dp, file, max_points)?;
 
-    let depth = match s.depth {
+    let depth = match s.fluid.depth {
         Some(h) => h,
         None => {
             let (lo, hi) =
@@ -309,7 +196,7 @@ pub(crate) fn build<const D: usize>(
                         let z = p.last().copied().unwrap_or(0.0);
                         (lo.min(z), hi.max(z))
                     });
-            let h = defaults::depth(lo, hi, s.dp);
+            let h = defaults::depth(lo, hi, s.fluid.dp);
             defaults_applied.push((
                 "fluid.depth".into(),
                 format!("{h} (vertical extent of the initial fluid)"),
@@ -317,8 +204,8 @@ pub(crate) fn build<const D: usize>(
             h
         }
     };
-    let g_abs = s.gravity.iter().map(|x| x * x).sum::<f64>().sqrt();
-    let c0 = match s.sound {
+    let g_abs = s.fluid.g_abs();
+    let c0 = match s.fluid.sound {
         Sound::Given(c0) => c0,
         Sound::Coef(coef) => {
             let c0 = defaults::sound_speed(coef, g_abs, depth);
@@ -331,14 +218,16 @@ pub(crate) fn build<const D: usize>(
     };
     // `boundary.k` is the force scale of the case's repulsive walls: Monaghan & Kajtar's K,
     // or the Monaghan & Kos force's scale (their 0.01 c0^2 when auto).
-    let kos = s.boundary_method == BoundaryMethod::MonaghanKos;
-    let kos_scale = match s.k {
+    let kos = s.boundary.method == BoundaryMethod::MonaghanKos;
+    let kos_scale = match s.boundary.k {
         Some(k) if kos => k,
         _ => monaghan_kos_scale(c0),
     };
-    let k =
-        s.k.unwrap_or_else(|| defaults::boundary_k(g_abs, depth, c0));
-    if s.k.is_none() {
+    let k = s
+        .boundary
+        .k
+        .unwrap_or_else(|| defaults::boundary_k(g_abs, depth, c0));
+    if s.boundary.k.is_none() {
         let recorded = if kos {
             format!("{kos_scale} (auto: 0.01 c0^2, Monaghan & Kos 1999)")
         } else if g_abs > 0.0 {
@@ -375,60 +264,39 @@ pub(crate) fn build<const D: usize>(
             repulsive_gates: r.repulsive_gates,
         }
     });
-    let gravity: [f64; D] = std::array::from_fn(|a| s.gravity.get(a).copied().unwrap_or(0.0));
-
-    let params = FluidParams {
-        dp: s.dp,
-        h: s.h_factor * s.dp,
-        kernel: s.kernel,
-        rho0: s.rho0,
-        c0,
-        gamma: s.gamma,
-        alpha: s.alpha,
-        beta: s.beta,
-        balsara: s.balsara,
-        variable_alpha: s.variable_alpha,
-        artificial_stress: s.artificial_stress,
-        xsph_eps: s.xsph_eps,
-        density: s.density,
-        density_diffusion: s.density_diffusion,
-        gravity,
-        cfl: s.cfl,
-        integrator: s.integrator,
-        density_band: s.density_band,
-    };
+    let params = s.fluid.params::<D>(c0, &s.time, &s.limits);
     Ok(Scene {
         name: s.name.clone(),
         params,
-        mass: s.rho0 * s.dp.powi(D as i32),
+        mass: s.fluid.rho0 * s.fluid.dp.powi(D as i32),
         positions,
         velocities,
         walls: s.walls.clone(),
         bodies: s.bodies.clone(),
         boundary: BoundaryParams {
-            method: s.boundary_method,
-            spacing_ratio: s.spacing_ratio,
+            method: s.boundary.method,
+            spacing_ratio: s.boundary.spacing_ratio,
             k,
             kos_scale,
-            stop_on_penetration: s.stop_on_penetration,
-            wall_viscosity: s.wall_viscosity,
+            stop_on_penetration: s.limits.stop_on_penetration,
+            wall_viscosity: s.boundary.wall_viscosity,
         },
-        end_time: s.end,
-        output_interval: s.output_interval,
-        output_fields: s.output_fields.clone(),
+        end_time: s.time.end,
+        output_interval: s.output.interval,
+        output_fields: s.output.fields.clone(),
         depth,
         relaxation,
         checkpoint: s.checkpoint,
         gauges: s.gauges.iter().map(gauge).collect(),
         sponge: s.sponge,
-        diagnostics_interval: s.diagnostics_interval,
-        circulation_loops: s.circulation_loops.clone(),
+        diagnostics_interval: s.diagnostics.interval,
+        circulation_loops: s.diagnostics.circulation_loops.clone(),
         defaults_applied,
     })
 }
 
 /// The dimension-agnostic gauge `g` in `D` dimensions (its vectors have `D` entries).
-fn gauge<const D: usize>(g: &crate::resolve::GaugeSettings) -> Gauge<D> {
+fn gauge<const D: usize>(g: &GaugeSettings) -> Gauge<D> {
     let array = |v: &[f64]| std::array::from_fn(|a| v.get(a).copied().unwrap_or(0.0));
     Gauge {
         name: g.name.clone(),

@@ -39,6 +39,7 @@
 pub mod bed;
 mod de;
 pub mod defaults;
+pub mod display;
 mod error;
 mod fill;
 pub mod geometry;

@@ -6,6 +6,7 @@ use seawall_boundary::{BodySpec, BoundaryMethod, BoundaryParams, Sponge, WallSpe
 use seawall_fluid::FluidParams;
 
 use crate::defaults;
+use crate::display::num;
 use crate::error::CaseError;
 use crate::fill::fill;
 use crate::schema::OutputField;
@@ -199,7 +200,7 @@ pub(crate) fn build<const D: usize>(
             let h = defaults::depth(lo, hi, s.fluid.dp);
             defaults_applied.push((
                 "fluid.depth".into(),
-                format!("{h} (vertical extent of the initial fluid)"),
+                format!("{} (vertical extent of the initial fluid)", num(h)),
             ));
             h
         }
@@ -211,7 +212,7 @@ pub(crate) fn build<const D: usize>(
             let c0 = defaults::sound_speed(coef, g_abs, depth);
             defaults_applied.push((
                 "fluid.c0".into(),
-                format!("{c0} (coef_sound * sqrt(|g| * depth))"),
+                format!("{} (coef_sound * sqrt(|g| * depth))", num(c0)),
             ));
             c0
         }
@@ -229,11 +230,11 @@ pub(crate) fn build<const D: usize>(
         .unwrap_or_else(|| defaults::boundary_k(g_abs, depth, c0));
     if s.boundary.k.is_none() {
         let recorded = if kos {
-            format!("{kos_scale} (auto: 0.01 c0^2, Monaghan & Kos 1999)")
+            format!("{} (auto: 0.01 c0^2, Monaghan & Kos 1999)", num(kos_scale))
         } else if g_abs > 0.0 {
-            format!("{k} (auto: |g| * depth)")
+            format!("{} (auto: |g| * depth)", num(k))
         } else {
-            format!("{k} (auto: c0^2 / 100)")
+            format!("{} (auto: c0^2 / 100)", num(k))
         };
         defaults_applied.push(("boundary.k".into(), recorded));
     }
@@ -242,7 +243,7 @@ pub(crate) fn build<const D: usize>(
             let t = defaults::relaxation_duration(depth, c0);
             defaults_applied.push((
                 "relaxation.duration".into(),
-                format!("{t} ({})", crossings(defaults::RELAXATION_CROSSINGS)),
+                format!("{} ({})", num(t), crossings(defaults::RELAXATION_CROSSINGS)),
             ));
             t
         });
@@ -251,7 +252,8 @@ pub(crate) fn build<const D: usize>(
             defaults_applied.push((
                 "relaxation.damping_time".into(),
                 format!(
-                    "{t} ({})",
+                    "{} ({})",
+                    num(t),
                     crossings(defaults::RELAXATION_DAMPING_CROSSINGS)
                 ),
             ));

@@ -635,11 +635,11 @@ fn relaxation_is_off_when_absent_and_defaults_to_crossing_times() {
     let d = &s.defaults_applied;
     assert_eq!(
         default_of(d, "relaxation.duration"),
-        Some(format!("{} (10 depth / c0)", r.duration).as_str())
+        Some(format!("{} (10 depth / c0)", crate::display::num(r.duration)).as_str())
     );
     assert_eq!(
         default_of(d, "relaxation.damping_time"),
-        Some(format!("{} (depth / c0)", r.damping_time).as_str())
+        Some(format!("{} (depth / c0)", crate::display::num(r.damping_time)).as_str())
     );
 
     // An explicit fluid.c0 and depth drive the rule too.

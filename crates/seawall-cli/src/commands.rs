@@ -119,11 +119,11 @@ where
     println!("fluid particles: {n}");
     println!("boundary particles: {}", boundary.len());
     println!(
-        "dp = {} m, h = {} m ({} dp), kernel {:?}",
+        "dp = {} m, h = {} m ({} dp), kernel {}",
         num(p.dp),
         num(p.h),
         num(p.h / p.dp),
-        p.kernel
+        p.kernel.name()
     );
     println!(
         "rho0 = {} kg/m^3, c0 = {} m/s, gamma = {}, depth H = {} m",

@@ -18,6 +18,11 @@ pub enum KernelKind {
 }
 
 impl KernelKind {
+    /// Its name for people, with its source.
+    pub fn name(self) -> &'static str {
+        crate::with_kernel!(self, K => K::NAME)
+    }
+
     /// Support radius in units of `h`.
     pub fn support_factor(self) -> f64 {
         crate::with_kernel!(self, K => K::SUPPORT)
@@ -62,6 +67,8 @@ macro_rules! with_kernel {
 
 /// A radial smoothing kernel with its normalisation for one dimension and `h` baked in.
 pub trait Kernel: Copy + Send + Sync {
+    /// Its name for people, with its source.
+    const NAME: &'static str;
     /// Support radius in units of `h`.
     const SUPPORT: f64;
     /// The kernel for `dim` (2 or 3) dimensions and smoothing length `h`.
@@ -89,6 +96,7 @@ pub struct CubicSpline {
 }
 
 impl Kernel for CubicSpline {
+    const NAME: &'static str = "cubic spline (Monaghan 1992)";
     const SUPPORT: f64 = 2.0;
     fn new(dim: usize, h: f64) -> Self {
         let c = if dim == 2 {
@@ -158,6 +166,7 @@ pub struct WendlandC2 {
 }
 
 impl Kernel for WendlandC2 {
+    const NAME: &'static str = "Wendland C2 (Wendland 1995)";
     const SUPPORT: f64 = 2.0;
     fn new(dim: usize, h: f64) -> Self {
         let c = if dim == 2 {
@@ -206,6 +215,7 @@ pub struct Gaussian {
 const ERF_3: f64 = 0.999_977_909_503_001_4;
 
 impl Kernel for Gaussian {
+    const NAME: &'static str = "Gaussian, truncated at 3h";
     const SUPPORT: f64 = 3.0;
     fn new(dim: usize, h: f64) -> Self {
         let r = Self::SUPPORT;

@@ -90,7 +90,7 @@ pub(super) fn or_default<T: Clone>(
 }
 
 pub(super) fn num(x: &f64) -> String {
-    x.to_string()
+    crate::display::num(*x)
 }
 
 pub(super) fn finite(c: &Ctx, x: f64) -> R<f64> {

@@ -10,10 +10,10 @@
 //! ```text
 //! P_w = (sum_f P_f W_wf + (g - a_w) . sum_f rho_f r_wf W_wf) / sum_f W_wf,   r_wf = x_w - x_f
 //! ```
-//! and the density of that pressure from the Tait EOS, seed eq (35), inverted. The wall
+//! and the density of that pressure from the Tait EOS, [Monaghan 2002, eq. 35], inverted. The wall
 //! particles, with the fluid's particle mass `m` and their own velocity `v_w` (zero for a
-//! wall), then enter the fluid's momentum equation, seed eq (15), and continuity equation,
-//! seed eq (9), as neighbours:
+//! wall), then enter the fluid's momentum equation, [Monaghan 2002, eq. 15], and continuity equation,
+//! [Monaghan 2002, eq. 9], as neighbours:
 //! ```text
 //! dv_a/dt   += -sum_w m (max(P_a, 0) / rho_a^2 + P_w / rho_w^2) grad_a W_aw
 //! drho_a/dt +=  sum_w m (v_a - v_w) . grad_a W_aw

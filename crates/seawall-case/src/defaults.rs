@@ -1,6 +1,6 @@
 //! Every default of the case format, and every rule that derives a value the case may leave
 //! out, in this one place. `seawall check` echoes the ones a case used (see
-//! [`crate::Scene::defaults_applied`]). Equation numbers refer to the seed, Monaghan,
+//! [`crate::Scene::defaults_applied`]). Equation numbers refer to Monaghan,
 //! "Smoothed Particle Hydrodynamics Code Basics" (2002).
 
 use crate::schema::{BoundaryMethod, DensityChoice, IntegratorChoice, KernelChoice, OutputField};
@@ -10,7 +10,7 @@ pub const VERSION: u32 = 1;
 
 /// `resolution.h_factor = h / dp`: 1.3, a common choice in WCSPH free-surface work (SPHysics
 /// takes `h = 0.92 sqrt(2) dp ~ 1.3 dp` in 2D); with the `2h` support about 20 neighbours in
-/// 2D. design.md asks every case to state it anyway.
+/// 2D. The shipped cases state it anyway.
 pub const H_FACTOR: f64 = 1.3;
 
 /// Accepted range of `resolution.h_factor`: below 1 the kernel sees too few neighbours, above
@@ -29,41 +29,41 @@ pub const SPACING_RATIO_RANGE: (f64, f64) = (0.1, 10.0);
 /// A fluid region's `velocity` when absent: at rest (every component zero).
 pub const VELOCITY: f64 = 0.0;
 
-/// `kernel`: the cubic spline, the seed's default (Monaghan 1992).
+/// `kernel`: the cubic spline, the default of Monaghan (2002), after Monaghan (1992).
 pub const KERNEL: KernelChoice = KernelChoice::CubicSpline;
 
 /// `fluid.rho0` \[kg/m^3\]: fresh water.
 pub const RHO0: f64 = 1000.0;
 
-/// `fluid.coef_sound`, used when `fluid.c0` is absent: the seed (after eq 35) takes the speed
+/// `fluid.coef_sound`, used when `fluid.c0` is absent: Monaghan (2002, after eq. 35) takes the speed
 /// of sound "~10 times the largest speeds expected", and the largest speed of a free-surface
 /// flow of depth `H` scales as `sqrt(g H)` (Monaghan 1994), so density varies by about 1%.
 pub const COEF_SOUND: f64 = 10.0;
 
-/// `fluid.gamma`: 7 for water, seed eq (35) (Monaghan 1994, after Batchelor).
+/// `fluid.gamma`: 7 for water, [Monaghan 2002, eq. 35] (Monaghan 1994, after Batchelor).
 pub const GAMMA: f64 = 7.0;
 
 /// `viscosity.alpha`: 0.1, the reference value `alpha_0 ~ 0.1` of Morris & Monaghan quoted in
-/// the seed after eq (34).
+/// Monaghan (2002) after eq. 34.
 pub const ALPHA: f64 = 0.1;
 
-/// `viscosity.beta`: 2, the factor of `|v_ab . j|` in the signal velocity, seed eq (31).
+/// `viscosity.beta`: 2, the factor of `|v_ab . j|` in the signal velocity, [Monaghan 2002, eq. 31].
 pub const BETA: f64 = 2.0;
 
-/// `viscosity.balsara`: false, Balsara's switch (seed eq 33) off.
+/// `viscosity.balsara`: false, Balsara's switch ([Monaghan 2002, eq. 33]) off.
 pub const BALSARA: bool = false;
 
 /// `viscosity.variable.alpha_min`: 0.1, the reference value `alpha_0 ~ 0.1` that Morris &
-/// Monaghan (1997) take, as the seed quotes after eq (34).
+/// Monaghan (1997) take, as Monaghan (2002) quotes after eq. 34.
 pub const VARIABLE_ALPHA_MIN: f64 = 0.1;
 
-/// `viscosity.variable.alpha_max`: 1, the seed's "`alpha ~ 1` near shocks" after eq (34)
+/// `viscosity.variable.alpha_max`: 1, Monaghan's (2002) "`alpha ~ 1` near shocks" after eq (34)
 /// (the value of the standard artificial viscosity of shock-capturing SPH, towards which
 /// Morris & Monaghan's source term drives `alpha`).
 pub const VARIABLE_ALPHA_MAX: f64 = 1.0;
 
 /// The decay constant `l` of the variable `alpha`'s `tau = h / (l c)`: 0.2, Morris &
-/// Monaghan's (1997) value (the seed, after eq 34, gives only `tau ~ h / c`), so that
+/// Monaghan's (1997) value (Monaghan 2002, after eq. 34, gives only `tau ~ h / c`), so that
 /// `alpha` relaxes over about five sound-crossing times of `h`. Not a case key.
 pub const VARIABLE_ALPHA_DECAY: f64 = 0.2;
 
@@ -82,10 +82,10 @@ pub const DIFFUSION_DELTA: f64 = 0.1;
 /// Accepted range of `density_diffusion.delta`.
 pub const DIFFUSION_DELTA_RANGE: (f64, f64) = (0.0, 1.0);
 
-/// `xsph.eps`: 0, XSPH off (the seed's momentum equation reduces to eq 15 plus viscosity).
+/// `xsph.eps`: 0, XSPH off (Monaghan's (2002) momentum equation reduces to eq 15 plus viscosity).
 pub const XSPH_EPS: f64 = 0.0;
 
-/// `density`: the continuity equation, seed eq (9) (the seed's remark after it; it works with
+/// `density`: the continuity equation, [Monaghan 2002, eq. 9] (Monaghan's 2002 remark after it; it works with
 /// free surfaces where summation, eq 6, underestimates density).
 pub const DENSITY: DensityChoice = DensityChoice::Continuity;
 
@@ -99,7 +99,7 @@ pub const GRAVITY_3D: [f64; 3] = [0.0, 0.0, -9.81];
 /// 0.2-0.4 are usual); the margin covers the force condition and the stiff boundary forces.
 pub const CFL: f64 = 0.2;
 
-/// `time.integrator`: leapfrog, one force evaluation per step (design.md, Performance).
+/// `time.integrator`: leapfrog, one force evaluation per step.
 pub const INTEGRATOR: IntegratorChoice = IntegratorChoice::Leapfrog;
 
 /// `output.interval` is `time.end / OUTPUT_FRAMES` when absent: 50 frames per run.
@@ -121,7 +121,7 @@ pub const DENSITY_BAND: f64 = 2.0;
 /// result after it is suspect.
 pub const STOP_ON_PENETRATION: bool = true;
 
-/// `boundary.method`: Monaghan & Kajtar (2009) repulsive boundary particles (design.md).
+/// `boundary.method`: Monaghan & Kajtar (2009) repulsive boundary particles.
 pub const BOUNDARY_METHOD: BoundaryMethod = BoundaryMethod::MonaghanKajtar;
 
 /// `boundary.wall_viscosity` (Adami et al. walls): on. The artificial viscosity of eqs
@@ -232,7 +232,7 @@ pub fn depth(lowest: f64, highest: f64, dp: f64) -> f64 {
     highest - lowest + dp
 }
 
-/// `fluid.c0` when absent: `coef_sound * sqrt(|g| * depth)` (seed eq 35 and remark).
+/// `fluid.c0` when absent: `coef_sound * sqrt(|g| * depth)` ([Monaghan 2002, eq. 35] and remark).
 pub fn sound_speed(coef_sound: f64, g_abs: f64, depth: f64) -> f64 {
     coef_sound * (g_abs * depth).sqrt()
 }

@@ -1,6 +1,5 @@
 //! Geometry import: 2D polylines from CSV (beaches, bathymetry) and 3D triangle meshes from
-//! STL, with the checks a wall or a fluid bottom needs (design.md: the case crate owns
-//! geometry import).
+//! STL, with the checks a wall or a fluid bottom needs.
 //!
 //! Every error names the file and, where there is one, the line, and says what was expected:
 //! `geometry/beach.csv:7: expected two numbers "x,z", found "1.0;2.0"`.

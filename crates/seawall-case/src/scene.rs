@@ -153,7 +153,7 @@ pub struct Scene<const D: usize> {
     /// last step.
     pub diagnostics_interval: f64,
     /// The circles (centre, radius) that mark the loops of particles whose circulation
-    /// (seed eq 28) the diagnostics sample (2D).
+    /// ([Monaghan 2002, eq. 28]) the diagnostics sample (2D).
     pub circulation_loops: Vec<([f64; 2], f64)>,
     /// Every default (or derived value) the case relied on, as `(field, value)`, for
     /// `seawall check`: `("fluid.gamma", "7")`.

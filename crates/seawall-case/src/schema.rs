@@ -28,7 +28,7 @@ pub struct CaseSpec {
     pub kernel: Option<KernelChoice>,
     /// Fluid properties and equation of state.
     pub fluid: Option<FluidSpec>,
-    /// Artificial viscosity, seed eqs (29)-(31).
+    /// Artificial viscosity, [Monaghan 2002, eqs. 29–31].
     pub viscosity: Option<ViscositySpec>,
     /// XSPH velocity smoothing.
     pub xsph: Option<XsphSpec>,
@@ -76,7 +76,7 @@ pub struct CaseSpec {
 pub struct DiagnosticsSpec {
     /// Time between samples \[s\]; default [`crate::defaults::diagnostics_interval`].
     pub interval: Option<f64>,
-    /// Closed loops of particles whose circulation (seed eq 28) is sampled too (2D): the
+    /// Closed loops of particles whose circulation ([Monaghan 2002, eq. 28]) is sampled too (2D): the
     /// particles within dp/2 of each circle at the start.
     pub circulation: Option<Vec<LoopSpec>>,
 }
@@ -149,13 +149,13 @@ pub struct FluidSpec {
 #[derive(Clone, Debug, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ViscositySpec {
-    /// `alpha` of seed eq (30).
+    /// `alpha` of [Monaghan 2002, eq. 30].
     pub alpha: Option<f64>,
-    /// Factor of `|v_ab . j|` in seed eq (31).
+    /// Factor of `|v_ab . j|` in [Monaghan 2002, eq. 31].
     pub beta: Option<f64>,
-    /// Balsara's switch, seed eq (33): the viscosity of a pair times `(f_a + f_b) / 2`.
+    /// Balsara's switch, [Monaghan 2002, eq. 33]: the viscosity of a pair times `(f_a + f_b) / 2`.
     pub balsara: Option<bool>,
-    /// Morris & Monaghan (1997) variable `alpha`, seed eq (34); absent: one `alpha`.
+    /// Morris & Monaghan (1997) variable `alpha`, [Monaghan 2002, eq. 34]; absent: one `alpha`.
     pub variable: Option<VariableAlphaSpec>,
 }
 
@@ -192,9 +192,9 @@ pub struct XsphSpec {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum DensityChoice {
-    /// Continuity equation, seed eq (9).
+    /// Continuity equation, [Monaghan 2002, eq. 9].
     Continuity,
-    /// Kernel summation, seed eq (6).
+    /// Kernel summation, [Monaghan 2002, eq. 6].
     Summation,
 }
 

@@ -3,7 +3,7 @@
 //! The sums run over the particles in storage order on one thread, so that they are the
 //! same for any number of threads; the checks find the first failing particle in storage
 //! order, in parallel. Without dissipation (viscosity, XSPH, density diffusion, sponge) and
-//! external forces, the seed's SPH equations conserve the total mass, linear and angular
+//! external forces, Monaghan's (2002) SPH equations conserve the total mass, linear and angular
 //! momentum, and the energy of its Lagrangian, eq (11): kinetic plus elastic (section III);
 //! gravity adds its potential energy and changes the momentum at the rate `M g`. In 2D the
 //! particle masses are per metre of span, and so is every sum below.
@@ -65,7 +65,7 @@ pub fn potential_energy<const D: usize>(p: &Particles<D>, gravity: &[f64; D]) ->
 }
 
 /// Elastic (internal) energy of the Tait EOS, `sum m u(rho)` [J], with `u` the energy per
-/// unit mass of [`tait_elastic_energy`]: the thermal-energy term of the seed's Lagrangian,
+/// unit mass of [`tait_elastic_energy`]: the thermal-energy term of Monaghan's (2002) Lagrangian,
 /// eq (11), for the pressure of eq (35); zero when every density is `rho0`.
 pub fn elastic_energy<const D: usize>(p: &Particles<D>, params: &FluidParams<D>) -> f64 {
     p.rho

@@ -1,21 +1,21 @@
-//! The Tait equation of state, seed eq (35), and its elastic energy.
+//! The Tait equation of state, [Monaghan 2002, eq. 35], and its elastic energy.
 
-/// The stiffness `B = rho0 c0^2 / gamma` [Pa] of the Tait EOS, seed eq (35):
+/// The stiffness `B = rho0 c0^2 / gamma` [Pa] of the Tait EOS, [Monaghan 2002, eq. 35]:
 /// `P = B ((rho/rho0)^gamma - 1)`.
 #[inline(always)]
 pub fn tait_stiffness(rho0: f64, c0: f64, gamma: f64) -> f64 {
     rho0 * c0 * c0 / gamma
 }
 
-/// Tait pressure, seed eq (35): `P = rho0 c0^2 / gamma ((rho/rho0)^gamma - 1)`.
+/// Tait pressure, [Monaghan 2002, eq. 35]: `P = rho0 c0^2 / gamma ((rho/rho0)^gamma - 1)`.
 #[inline(always)]
 pub fn tait_pressure(rho: f64, rho0: f64, c0: f64, gamma: f64) -> f64 {
     tait_stiffness(rho0, c0, gamma) * ((rho / rho0).powf(gamma) - 1.0)
 }
 
 /// The elastic energy per unit mass [J/kg] stored in fluid compressed (or stretched) from
-/// `rho0` to `rho` under the Tait EOS, seed eq (35): the thermal energy `u(rho, s)` of the
-/// seed's Lagrangian, eqs (10)-(11), at constant entropy, where the first law gives
+/// `rho0` to `rho` under the Tait EOS, [Monaghan 2002, eq. 35]: the thermal energy `u(rho, s)` of the
+/// Lagrangian of [Monaghan 2002, eqs. 10–11], at constant entropy, where the first law gives
 /// `du = P / rho^2 drho` (the step from eq 14 to eq 15). With `B` = [`tait_stiffness`] and
 /// zero at `rho0`:
 /// ```text
@@ -46,7 +46,7 @@ pub fn tait_sound_speed(rho: f64, rho0: f64, c0: f64, gamma: f64) -> f64 {
     c0 * (rho / rho0).powf(0.5 * (gamma - 1.0))
 }
 
-/// The Tait EOS of the fluid, seed eq (35), as the fluid pass evaluates it per particle:
+/// The Tait EOS of the fluid, [Monaghan 2002, eq. 35], as the fluid pass evaluates it per particle:
 /// for water's exponent `gamma = 7` from products alone (`x^7 = (x^3)^2 x` and `c = c0 x^3`
 /// with `x = rho/rho0`, within a few units in the last place of [`tait_pressure`] and
 /// [`tait_sound_speed`], with no `powf`, so that loops over particles vectorise); for any
@@ -76,7 +76,7 @@ impl Tait {
         tait_stiffness(self.rho0, self.c0, 7.0) * (x3 * x3 * x - 1.0) / (rho * rho)
     }
 
-    /// `P / rho^2` [m^5/(kg s^2)], with `P` from seed eq (35).
+    /// `P / rho^2` [m^5/(kg s^2)], with `P` from [Monaghan 2002, eq. 35].
     #[inline(always)]
     pub fn pressure_over_density_squared(&self, rho: f64) -> f64 {
         if self.is_water() {

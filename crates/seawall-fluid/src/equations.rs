@@ -1,17 +1,17 @@
-//! One small function per equation of the seed paper (Monaghan 2002). The interaction loop
+//! One small function per equation of Monaghan (2002). The interaction loop
 //! in [`crate::scheme`] assembles them; each takes the pair quantities it needs.
 //!
 //! Notation: `r_ab = r_a - r_b`, `v_ab = v_a - v_b`, `grad_w = grad_a W_ab`.
 
 use crate::Vector;
 
-/// Summation density, seed eq (6): the contribution `m_b W_ab` to `rho_a`.
+/// Summation density, [Monaghan 2002, eq. 6]: the contribution `m_b W_ab` to `rho_a`.
 #[inline(always)]
 pub fn summation_density(m_b: f64, w: f64) -> f64 {
     m_b * w
 }
 
-/// Continuity equation, seed eq (9): the contribution `-m_b (v_b - v_a) . grad_a W_ab`
+/// Continuity equation, [Monaghan 2002, eq. 9]: the contribution `-m_b (v_b - v_a) . grad_a W_ab`
 /// `= m_b v_ab . grad_a W_ab` to `d rho_a / dt`. With `grad_a W_ab = r_ab dw_r`
 /// (`dw_r = (1/r) dW/dr`), this is `m_b (v_ab . r_ab) dw_r`: `vr = v_ab . r_ab`, which
 /// the viscosity needs anyway, so no gradient vector is formed.
@@ -20,14 +20,14 @@ pub fn continuity(m_b: f64, vr: f64, dw_r: f64) -> f64 {
     m_b * (vr * dw_r)
 }
 
-/// Signal velocity, seed eq (31): `v_sig = c_a + c_b + beta |v_ab . j|` with
-/// `j = r_ab / |r_ab|` (`beta = 2` in the seed).
+/// Signal velocity, [Monaghan 2002, eq. 31]: `v_sig = c_a + c_b + beta |v_ab . j|` with
+/// `j = r_ab / |r_ab|` (`beta = 2` in Monaghan (2002)).
 #[inline(always)]
 pub fn signal_velocity(c_a: f64, c_b: f64, vr_over_r: f64, beta: f64) -> f64 {
     c_a + c_b + beta * vr_over_r.abs()
 }
 
-/// Artificial viscosity, seed eqs (29)-(30): `Pi_ab = -sigma_ab v_ab . r_ab / |r_ab|` with
+/// Artificial viscosity, [Monaghan 2002, eqs. 29–30]: `Pi_ab = -sigma_ab v_ab . r_ab / |r_ab|` with
 /// `sigma_ab = alpha v_sig / rho_bar_ab`, applied only to approaching pairs
 /// (`v_ab . r_ab < 0`); zero otherwise. `vr_over_r = v_ab . r_ab / |r_ab|`, and the pair
 /// pass gives `1 / rho_bar_ab` (see [`inverse_distance_and_mean_density`]).
@@ -49,7 +49,7 @@ pub fn inverse_distance_and_mean_density(r: f64, rho_bar: f64) -> (f64, f64) {
     (inv * rho_bar, inv * r)
 }
 
-/// Symmetric momentum equation, seed eq (15) with the viscous term of eq (29) added to the
+/// Symmetric momentum equation, [Monaghan 2002, eq. 15] with the viscous term of eq (29) added to the
 /// pressure terms: the scalar `P_a/rho_a^2 + P_b/rho_b^2 + Pi_ab` that multiplies
 /// `-m_b grad_a W_ab` (`= -m_b dw_r r_ab`, see [`continuity`]).
 #[inline(always)]
@@ -85,7 +85,7 @@ pub fn hydrostatic_density_difference(rho0_g_over_c02_dot_x_ab: f64) -> f64 {
     -rho0_g_over_c02_dot_x_ab
 }
 
-/// XSPH velocity correction (Monaghan 1989; the `epsilon` term of the seed's eq (32)):
+/// XSPH velocity correction (Monaghan 1989; the `epsilon` term of [Monaghan 2002, eq. 32]):
 /// the contribution `m_b / rho_bar_ab (v_b - v_a) W_ab` to `dr_a/dt - v_a`, before
 /// multiplying by `epsilon`; `inv_rho_bar = 1 / rho_bar_ab`.
 #[inline(always)]
@@ -104,7 +104,7 @@ pub fn viscous_rate_fraction(h: f64, vr: f64, r2: f64) -> (f64, f64) {
 }
 
 /// The contribution of neighbour `b` to the SPH velocity divergence (Monaghan 1992, as
-/// used by Balsara's switch, seed eq 33, and the source of seed eq 34):
+/// used by Balsara's switch, [Monaghan 2002, eq. 33], and the source of [Monaghan 2002, eq. 34]):
 /// `(div v)_a = sum_b (m_b / rho_b) v_ba . grad_a W_ab`, i.e. `-vol_b (v_ab . r_ab) dw_r`
 /// with `vol_b = m_b / rho_b` (`vr` and `dw_r` as in [`continuity`]).
 #[inline(always)]
@@ -113,7 +113,7 @@ pub fn velocity_divergence(vol_b: f64, vr: f64, dw_r: f64) -> f64 {
 }
 
 /// The contribution of neighbour `b` to the SPH velocity curl (Monaghan 1992), for
-/// Balsara's switch, seed eq (33): `(curl v)_a = sum_b (m_b / rho_b) v_ab x grad_a W_ab`
+/// Balsara's switch, [Monaghan 2002, eq. 33]: `(curl v)_a = sum_b (m_b / rho_b) v_ab x grad_a W_ab`
 /// `= vol_b (v_ab x r_ab) dw_r`. In 2D only the first entry (the z component) is used.
 #[inline(always)]
 pub fn velocity_curl<const D: usize>(
@@ -134,7 +134,7 @@ pub fn velocity_curl<const D: usize>(
     }
 }
 
-/// Balsara's switch, seed eq (33), with the small term of Balsara (1995) that keeps it
+/// Balsara's switch, [Monaghan 2002, eq. 33], with the small term of Balsara (1995) that keeps it
 /// finite where the flow is uniform: `f_a = |div v|_a / (|div v|_a + |curl v|_a
 /// + 1e-4 c_a / h)`. It is 1 in pure compression or expansion and 0 in pure rotation; the
 /// viscosity of a pair is multiplied by `(f_a + f_b) / 2`.
@@ -144,14 +144,14 @@ pub fn balsara_switch(div_v: f64, curl_v_abs: f64, c_a: f64, h: f64) -> f64 {
     d / (d + curl_v_abs + 1e-4 * c_a / h)
 }
 
-/// The decay time of Morris & Monaghan (1997), seed eq (34): `tau = h / (l c_a)`, with the
+/// The decay time of Morris & Monaghan (1997), [Monaghan 2002, eq. 34]: `tau = h / (l c_a)`, with the
 /// dimensionless constant `l` (0.2 in Morris & Monaghan).
 #[inline(always)]
 pub fn morris_monaghan_decay_time(h: f64, l: f64, c_a: f64) -> f64 {
     h / (l * c_a)
 }
 
-/// Morris & Monaghan (1997) variable viscosity, seed eq (34): `d alpha_a / dt =
+/// Morris & Monaghan (1997) variable viscosity, [Monaghan 2002, eq. 34]: `d alpha_a / dt =
 /// -(alpha_a - alpha_min) / tau + S` with the source `S = max(-div v, 0) (alpha_max -
 /// alpha_a)`, so that `alpha` rises towards `alpha_max` under compression and relaxes to
 /// `alpha_min` elsewhere.

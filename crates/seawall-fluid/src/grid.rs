@@ -1,4 +1,4 @@
-//! Uniform cell grid for the neighbour search (design.md, "Data layout").
+//! Uniform cell grid for the neighbour search.
 //!
 //! The cell size is the kernel support, so all neighbours of a particle lie in its own and
 //! the `3^D - 1` adjacent cells. Particles are sorted by cell with a counting sort; with

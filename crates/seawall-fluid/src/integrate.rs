@@ -11,7 +11,7 @@
 //! Density is kicked like velocity, so both see the same half-step rates; the rates are
 //! evaluated at the predicted full-step velocity and density, which keeps the velocity-
 //! dependent viscosity and continuity terms second order. The variable viscosity `alpha`
-//! of each particle (seed eq 34) is integrated exactly like the density, in both schemes.
+//! of each particle ([Monaghan 2002, eq. 34]) is integrated exactly like the density, in both schemes.
 
 use std::time::Instant;
 

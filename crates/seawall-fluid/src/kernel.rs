@@ -1,4 +1,4 @@
-//! Smoothing kernels `W(r, h)`, normalised in 2D and 3D (seed eq (2)).
+//! Smoothing kernels `W(r, h)`, normalised in 2D and 3D ([Monaghan 2002, eq. 2]).
 //!
 //! Each kernel is a type implementing [`Kernel`], so the interaction loop is monomorphised
 //! per kernel; [`KernelKind`] names them for the case file, and [`with_kernel!`] turns the
@@ -13,7 +13,7 @@ pub enum KernelKind {
     CubicSpline,
     /// Wendland C2 (Wendland 1995), support `2h`.
     WendlandC2,
-    /// Gaussian of seed eq (4), truncated at `3h` and renormalised.
+    /// Gaussian of [Monaghan 2002, eq. 4], truncated at `3h` and renormalised.
     Gaussian,
 }
 
@@ -203,7 +203,7 @@ impl Kernel for WendlandC2 {
     }
 }
 
-/// Gaussian of seed eq (4), `W = exp(-q^2) / (pi^(D/2) h^D)`, truncated at `q = 3` and
+/// Gaussian of [Monaghan 2002, eq. 4], `W = exp(-q^2) / (pi^(D/2) h^D)`, truncated at `q = 3` and
 /// renormalised so that it integrates to one over its support.
 #[derive(Clone, Copy, Debug)]
 pub struct Gaussian {

@@ -1,5 +1,5 @@
 //! The WCSPH fluid core of seawall, after Monaghan, "Smoothed Particle Hydrodynamics
-//! Code Basics" (2002). Equation numbers in doc comments refer to that paper (the seed).
+//! Code Basics" (2002). Equation numbers in doc comments refer to that paper.
 //!
 //! The core is generic over the dimension `D` (2 or 3) and knows nothing of files, YAML or
 //! walls: boundary forces enter through the [`ExternalForces`] trait.

@@ -2,7 +2,7 @@
 //!
 //! Checked against the peak resident memory that `seawall bench --particles N --steps 3
 //! --threads 1 [--dimension 3]` reports beside this estimate (`memory_estimate_bytes`;
-//! 2026-12-21, session 18, after the sound speed stopped being held and the sort's keys and
+//! 2026-12-21, after the sound speed stopped being held and the sort's keys and
 //! order moved into the storage of `P/rho^2`): 3D, 400 554 fluid and 174 928 (drawn) boundary
 //! particles, estimate 58.4 MiB against 60.0 MiB (-2.6 %); 997 464 and 321 133, 133.6 against
 //! 140.8 MiB (-5.1 %); 2D, 399 618 and 10 738, 46.3 against 50.5 MiB (-8.4 %); 999 698 and

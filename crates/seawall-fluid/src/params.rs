@@ -5,7 +5,7 @@ use crate::kernel::KernelKind;
 /// How the density of a particle is obtained.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum DensityMode {
-    /// Integrate the continuity equation, eq (9) (the default, see the seed's remark after it).
+    /// Integrate the continuity equation, eq (9) (the default, see Monaghan's (2002) remark after it).
     Continuity,
     /// Sum the kernel over neighbours, eq (6).
     Summation,
@@ -31,7 +31,7 @@ pub struct DensityDiffusion {
     pub hydrostatic: bool,
 }
 
-/// Morris & Monaghan (1997) variable artificial viscosity (seed eq 34): every particle
+/// Morris & Monaghan (1997) variable artificial viscosity ([Monaghan 2002, eq. 34]): every particle
 /// carries its own `alpha`, which relaxes to `alpha_min` over `tau = h / (decay c_a)` and
 /// grows under compression, `d alpha/dt = -(alpha - alpha_min) / tau
 /// + max(-div v, 0) (alpha_max - alpha)`.
@@ -73,11 +73,11 @@ pub struct FluidParams<const D: usize> {
     pub gamma: f64,
     /// Artificial viscosity coefficient `alpha` of eq (30).
     pub alpha: f64,
-    /// Coefficient of `|v_ab . j|` in the signal velocity, eq (31) (2 in the seed).
+    /// Coefficient of `|v_ab . j|` in the signal velocity, eq (31) (2 in Monaghan (2002)).
     pub beta: f64,
-    /// Multiply each particle's `alpha` by Balsara's switch, seed eq (33).
+    /// Multiply each particle's `alpha` by Balsara's switch, [Monaghan 2002, eq. 33].
     pub balsara: bool,
-    /// Per-particle `alpha` evolving by seed eq (34) (then `alpha` above is unused);
+    /// Per-particle `alpha` evolving by [Monaghan 2002, eq. 34] (then `alpha` above is unused);
     /// `None`: one `alpha` for all.
     pub variable_alpha: Option<VariableAlpha>,
     /// Artificial stress against the tensile instability; `None`: off (and free).

@@ -18,7 +18,7 @@ pub struct Particles<const D: usize> {
     /// particles are re-sorted by cell.
     pub id: Vec<u32>,
     /// Each particle's artificial viscosity coefficient with Morris & Monaghan's variable
-    /// `alpha` (seed eq 34); empty otherwise ([`crate::Simulation::new`] fills it).
+    /// `alpha` ([Monaghan 2002, eq. 34]); empty otherwise ([`crate::Simulation::new`] fills it).
     pub alpha: Vec<f64>,
 }
 

@@ -13,8 +13,8 @@
 //! (tested in `grid.rs`).
 //!
 //! Both estimates rest on the kernel-weighted fluid fraction ("Shepard sum")
-//! `S(r) = sum_b (m_b / rho_b) W(r - x_b)`, the SPH interpolant of the constant 1 (seed
-//! eq (5) with `A = 1`): about 1 inside the fluid, about 1/2 on a flat free surface or a flat
+//! `S(r) = sum_b (m_b / rho_b) W(r - x_b)`, the SPH interpolant of the constant 1 ([Monaghan 2002,
+//! eq. 5] with `A = 1`): about 1 inside the fluid, about 1/2 on a flat free surface or a flat
 //! wall, 0 where no particle is within the support.
 
 use crate::Vector;
@@ -56,8 +56,8 @@ fn shepard_sums<K: Kernel, const D: usize>(
     (s, sf)
 }
 
-/// The kernel-weighted fluid fraction `S = sum_b (m_b / rho_b) W(point - x_b)` (seed
-/// eq (5) applied to the constant 1): about 1 inside the fluid, 1/2 on a flat free surface
+/// The kernel-weighted fluid fraction `S = sum_b (m_b / rho_b) W(point - x_b)` ([Monaghan 2002,
+/// eq. 5] applied to the constant 1): about 1 inside the fluid, 1/2 on a flat free surface
 /// or next to a flat wall, 0 where no particle is within the support.
 pub fn fluid_fraction<K: Kernel, const D: usize>(
     kernel: K,
@@ -70,7 +70,7 @@ pub fn fluid_fraction<K: Kernel, const D: usize>(
     shepard_sums(kernel, grid, x, mass, rho, point, |_| 0.0).0
 }
 
-/// Pressure [Pa] at `point`, the Shepard-normalised kernel interpolation (seed eq (5)
+/// Pressure [Pa] at `point`, the Shepard-normalised kernel interpolation ([Monaghan 2002, eq. 5]
 /// divided by the interpolant of 1):
 ///
 /// `p(r) = sum_b (m_b / rho_b) p_b W(r - x_b) / sum_b (m_b / rho_b) W(r - x_b)`.
@@ -215,8 +215,8 @@ pub fn surface_elevation<K: Kernel, const D: usize>(
 
 /// The fluid at one instant, as gauges read it: the positions, masses and densities of a
 /// [`Simulation`]'s particles in the [`CellGrid`] of its last sort (cell size the kernel
-/// support), borrowed, not copied; pressures from the densities by the Tait equation (seed
-/// eq (35)). The methods call [`fluid_fraction`], [`pressure_at`] and
+/// support), borrowed, not copied; pressures from the densities by the Tait equation ([Monaghan 2002,
+/// eq. 35]). The methods call [`fluid_fraction`], [`pressure_at`] and
 /// [`surface_elevation`] with the case's kernel.
 #[derive(Clone, Copy, Debug)]
 pub struct Snapshot<'a, const D: usize> {
@@ -245,7 +245,7 @@ impl<'a, const D: usize> Snapshot<'a, D> {
         }
     }
 
-    /// Particle `b`'s pressure, seed eq (35).
+    /// Particle `b`'s pressure, [Monaghan 2002, eq. 35].
     fn pressure(&self, b: usize) -> f64 {
         let p = self.params;
         tait_pressure(self.rho[b], p.rho0, p.c0, p.gamma)

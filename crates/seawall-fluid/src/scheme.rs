@@ -78,11 +78,11 @@ impl<const D: usize> Rates<D> {
 /// What the per-particle viscosity carries from one evaluation to the next.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Switch {
-    /// Balsara's `f_a`, seed eq (33), from this evaluation's `div v` and `curl v`; the
+    /// Balsara's `f_a`, [Monaghan 2002, eq. 33], from this evaluation's `div v` and `curl v`; the
     /// next evaluation's pair viscosity uses it (lagged by one evaluation, so that one pass
     /// over the pairs suffices). 1 before the first evaluation.
     pub balsara: f64,
-    /// `d alpha / dt`, seed eq (34), from this evaluation's `div v` (0 without variable
+    /// `d alpha / dt`, [Monaghan 2002, eq. 34], from this evaluation's `div v` (0 without variable
     /// `alpha`).
     pub dalpha: f64,
 }
@@ -112,7 +112,7 @@ impl<const D: usize> Rates<D> {
     }
 }
 
-/// Summation density, seed eq (6): `rho_a = sum_b m_b W_ab`, self term included.
+/// Summation density, [Monaghan 2002, eq. 6]: `rho_a = sum_b m_b W_ab`, self term included.
 pub fn summation_density_pass<K: Kernel, const D: usize>(
     kernel: K,
     support: f64,
@@ -151,7 +151,7 @@ const MIN_PAIR_CHUNK: usize = 128;
 /// thread; on more, about 32 chunks per thread within [`MIN_PAIR_CHUNK`] and
 /// [`MAX_PAIR_CHUNK`], so that the threads finish a small scene's pass together (a thread
 /// left waiting for the other's last chunk soon sleeps, and waking it took 60–200 µs on the
-/// 2-core VM of `docs/performance.md`, session 16: more than a chunk of 512 in 2D).
+/// 2-core VM of `docs/performance-log.md`, 2026-12-20: more than a chunk of 512 in 2D).
 fn pair_chunk(n: usize) -> usize {
     match rayon::current_num_threads() {
         0 | 1 => MAX_PAIR_CHUNK,
@@ -396,7 +396,7 @@ struct PairConsts {
 /// Add the interactions of particle `a` (position `xa`, velocity `va`, density `rho_a`,
 /// `P/rho^2` `pa`, sound speed `ca`, viscosity coefficient `alpha_a`) with the [`LANES`]
 /// candidates of `blk` to `sums`:
-/// seed eqs (9), (15) with (29)-(31), XSPH and the viscous time-step quantity, exactly
+/// [Monaghan 2002, eqs. 9, 15 with 29–31], XSPH and the viscous time-step quantity, exactly
 /// the terms of the scalar functions in [`crate::equations`], for every lane at once.
 /// Lanes out of the support, the particle itself and padding contribute nothing. With
 /// `DIFFUSE`, the continuity rate gets the density diffusion term, whose hydrostatic part is
@@ -510,8 +510,8 @@ fn interact_block<
 /// viscosity coefficient ([`FluidParams::per_particle_alpha`]) and `STRESS` the artificial
 /// stress of `params.artificial_stress`.
 ///
-/// With `ALPHA`, particle `a`'s coefficient is `alpha_a` (the variable `alpha` of seed eq
-/// 34, given in `alpha`, or `params.alpha`) times Balsara's `f_a` (eq 33) of the previous
+/// With `ALPHA`, particle `a`'s coefficient is `alpha_a` (the variable `alpha` of [Monaghan 2002,
+/// eq. 34], given in `alpha`, or `params.alpha`) times Balsara's `f_a` (eq 33) of the previous
 /// evaluation (`out.switch`, 1 at the start) when `params.balsara`; a pair takes the mean
 /// of its two coefficients. The same pass sums `div v` and `curl v` and stores the new
 /// `f_a` and `d alpha_a / dt` (from this evaluation's `div v`) in `out.switch`.

@@ -7,7 +7,7 @@ use seawall_boundary::{BodyMotion, WallSpec};
 use seawall_case::{GaugeKind, Scene};
 
 /// `seawall check` warns when c0 exceeds the expected flow speed by more than this factor.
-/// The seed paper takes c0 about 10 times the largest speed expected in the flow (after eq
+/// Monaghan (2002) takes c0 about 10 times the largest speed expected in the flow (after eq
 /// 35), which keeps the density variation near M^2 = 1 % (Monaghan 1994); twice that is
 /// left as margin for speeds the estimate misses.
 pub const C0_RATIO_WARNING: f64 = 20.0;

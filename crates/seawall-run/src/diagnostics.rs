@@ -151,7 +151,7 @@ where
     v
 }
 
-/// The circulation around a closed loop of particles, seed eq (28):
+/// The circulation around a closed loop of particles, [Monaghan 2002, eq. 28]:
 /// `C = sum_j v_j . (r_{j+1} - r_{j-1}) / 2`, the indices `loop_` in order around it.
 pub fn circulation<const D: usize>(x: &[Vector<D>], v: &[Vector<D>], loop_: &[usize]) -> f64 {
     let n = loop_.len();

@@ -1,5 +1,5 @@
 # Gallery: a solitary wave running up a plane beach (Synolakis 1987, the breaking wave
-# H/d = 0.3 on the 1:19.85 slope). Derived from validation/solitary_runup/solitary_runup.yaml
+# H/d = 0.3 on the 1:19.85 slope). Derived from validation/solitary_runup/case.yaml
 # with the same physics and comments added for users; only the geometry file's path differs
 # (it is relative to this file). validation/solitary_runup/README.md has the experiment and
 # the current result; docs/tutorial.md builds a smaller flume with a piston paddle instead.

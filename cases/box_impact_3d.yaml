@@ -1,5 +1,5 @@
 # Gallery: a 3D dam break on a square column (Yeh & Petroff, as given in Raad & Bidoae 2005).
-# Derived from validation/box_impact_3d/box_impact_3d.yaml with the same physics and comments
+# Derived from validation/box_impact_3d/case.yaml with the same physics and comments
 # added for users; validation/box_impact_3d/README.md has every dimension with its source and
 # the current result against the measured force record.
 #

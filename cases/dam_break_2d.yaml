@@ -1,8 +1,9 @@
 # Martin & Moyce (1952), "An experimental study of the collapse of liquid columns on a rigid
 # horizontal plane", Phil. Trans. R. Soc. A 244: the n^2 = 2 dam break with a = 2.25 in.
 # A water column a wide and n^2 a = 2a high stands against the back wall (x = 0) of a tank
-# and collapses along the floor. Reference data: ../shared/data/martin_moyce_1952_*n2_2*.csv
-# (surge front Z = z/a against T = t*sqrt(2g/a), height H = eta/(2a) against t*sqrt(g/a)).
+# and collapses along the floor. The gallery copy of validation/dam_break_2d/case.yaml, which
+# `seawall validate dam_break_2d` runs against the measured surge front: both must build the
+# same scene (tests/case_files.rs), so change both.
 version: 1
 name: dam_break_2d
 description: "Martin & Moyce (1952) dam break, n^2 = 2, a = 0.05715 m (2.25 in), 2D"

@@ -1,4 +1,4 @@
-# Gallery: a floating box in 2D. Derived from validation/floating_box_2d/floating_box_2d.yaml
+# Gallery: a floating box in 2D. Derived from validation/floating_box_2d/case.yaml
 # with the same physics and comments added for users; validation/floating_box_2d/README.md
 # has the analytic draft and heave period and the current result.
 #

@@ -3,8 +3,9 @@
 # far end of a 3.22 x 1 x 1 m tank collapses and hits a 0.161 x 0.403 x 0.161 m box on the
 # floor. Pressure sensors on the box's face towards the column (P1 at z = 0.021 m, P3 at
 # 0.101 m) and four water-height gauges along the tank's centre line. About 10^5 fluid
-# particles; `seawall validate spheric2` runs it against the experiment (see
-# validation/spheric2/README.md for every dimension and its source).
+# particles. The gallery copy of validation/spheric2/case.yaml, which `seawall validate
+# spheric2` runs against the experiment (validation/spheric2/README.md has every dimension and
+# its source): both must build the same scene (tests/case_files.rs), so change both.
 version: 1
 name: spheric2_dam_break_3d
 description: "SPHERIC test 2: 3D dam break (column 1.228 x 1 x 0.55 m) on a box obstacle, tank 3.22 x 1 x 1 m"

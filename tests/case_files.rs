@@ -1,7 +1,7 @@
 //! Case files: every `tests/cases/good/*.yaml` loads and builds; every
 //! `tests/cases/bad/*.yaml` fails with an error containing its sibling `*.expected` text
-//! (which includes `LINE:COLUMN` and the field); the shipped `cases/*.yaml` and
-//! `validation/*/*.yaml` load and build.
+//! (which includes `LINE:COLUMN` and the field); the shipped `cases/*.yaml` and every
+//! validation's `case*.yaml` load and build.
 //!
 //! Set `SEAWALL_PRINT_ERRORS=1` to print the actual error of every bad case.
 
@@ -102,29 +102,66 @@ fn shipped_cases_load_and_build() {
     }
 }
 
+/// The case files of a validation folder: `case.yaml`, or `case_<what>.yaml` where it runs
+/// several, sorted.
+fn validation_cases(dir: &Path) -> Vec<PathBuf> {
+    yaml_files(dir)
+        .into_iter()
+        .filter(|p| {
+            let stem = p.file_stem().map_or(String::new(), |s| s.to_string_lossy().into());
+            stem == "case" || stem.starts_with("case_")
+        })
+        .collect()
+}
+
 #[test]
 fn validation_cases_load_and_build() {
     let root = repo_root().join("validation");
     let mut dirs: Vec<PathBuf> = std::fs::read_dir(&root)
         .unwrap_or_else(|e| panic!("{}: {e}", root.display()))
         .map(|entry| entry.expect("directory entry").path())
-        .filter(|p| p.is_dir())
+        .filter(|p| p.join("validation.yaml").is_file())
         .collect();
     dirs.sort();
-    // Every YAML file there is a case but each folder's `validation.yaml`, its spec.
-    let files: Vec<PathBuf> = dirs
-        .iter()
-        .flat_map(|d| yaml_files(d))
-        .filter(|p| !p.ends_with("validation.yaml"))
-        .collect();
-    assert!(
-        files.len() >= 7,
-        "expected the validation cases, found {files:?}"
-    );
-    for path in files {
-        let case = load(&path, &[]).unwrap_or_else(|e| panic!("{e}"));
-        let n = build(&case).unwrap_or_else(|e| panic!("{e}"));
-        assert!(n > 0, "{}: no particles", path.display());
+    assert!(dirs.len() >= 10, "expected the validation folders, found {dirs:?}");
+    for dir in dirs {
+        // Every YAML file of a folder is its spec or one of its cases.
+        let cases = validation_cases(&dir);
+        assert_eq!(
+            cases.len() + 1,
+            yaml_files(&dir).len(),
+            "{}: a YAML file that is neither validation.yaml nor a case*.yaml",
+            dir.display()
+        );
+        assert!(!cases.is_empty(), "{}: no case file", dir.display());
+        for path in cases {
+            let case = load(&path, &[]).unwrap_or_else(|e| panic!("{e}"));
+            let n = build(&case).unwrap_or_else(|e| panic!("{e}"));
+            assert!(n > 0, "{}: no particles", path.display());
+        }
+    }
+}
+
+/// The gallery's copies of validation cases, `cases/` against `validation/<name>/case.yaml`,
+/// which the validation runs: the gallery comments them for users, but they must build the
+/// same scene.
+#[test]
+fn gallery_cases_of_validations_build_the_validations_scenes() {
+    let root = repo_root();
+    for (gallery, validation) in [
+        ("dam_break_2d.yaml", "dam_break_2d"),
+        ("spheric2_dam_break_3d.yaml", "spheric2"),
+        ("floating_box_2d.yaml", "floating_box_2d"),
+        ("box_impact_3d.yaml", "box_impact_3d"),
+    ] {
+        let a = load(&root.join("cases").join(gallery), &[]).unwrap_or_else(|e| panic!("{e}"));
+        let path = root.join("validation").join(validation).join("case.yaml");
+        let b = load(&path, &[]).unwrap_or_else(|e| panic!("{e}"));
+        let same = match a.dimension() {
+            2 => a.build::<2>().unwrap() == b.build::<2>().unwrap(),
+            _ => a.build::<3>().unwrap() == b.build::<3>().unwrap(),
+        };
+        assert!(same, "cases/{gallery} and {} differ", path.display());
     }
 }
 

@@ -1,4 +1,4 @@
-"""Writes spheric_test2_kleefsman2005_subset.csv from the shared SPHERIC test 2 file: the
+"""Writes reference/spheric_test2_kleefsman2005_subset.csv from the shared SPHERIC test 2 file: the
 columns P1, P3 and H1-H4 (labels as in that file) for 0 <= t <= 6.1 s, every row, rounded to
 0.1 ms, 1 Pa and 0.1 mm. Run from this folder: python3 subset.py"""
 
@@ -9,7 +9,7 @@ COLUMNS = ["t_s", "P1_Pa", "P3_Pa", "H1_m", "H2_m", "H3_m", "H4_m"]
 
 rows = [r for r in csv.reader(open(SOURCE)) if r and not r[0].startswith("#")]
 index = [rows[0].index(c) for c in COLUMNS]
-with open("spheric_test2_kleefsman2005_subset.csv", "w") as out:
+with open("reference/spheric_test2_kleefsman2005_subset.csv", "w") as out:
     out.write(
         "# SPHERIC Test 2 (Kleefsman et al. 2005) experiment, the columns P1, P3, H1-H4 of "
         "../../../shared/data/spheric_test2_kleefsman2005.csv\n"

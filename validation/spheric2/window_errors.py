@@ -10,7 +10,7 @@ import csv
 import sys
 
 COLUMN_HEIGHT = 0.55
-REFERENCE = "spheric_test2_kleefsman2005_subset.csv"
+REFERENCE = "reference/spheric_test2_kleefsman2005_subset.csv"
 FILE_COLUMN = {"H1": "H3_m", "H2": "H2_m", "H3": "H1_m", "H4": "H4_m"}
 
 ref = list(csv.DictReader(line for line in open(REFERENCE) if not line.startswith("#")))

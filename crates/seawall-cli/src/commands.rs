@@ -248,7 +248,7 @@ where
         let default = [
             Path::new("validation")
                 .join(&scene.name)
-                .join("sweep/sweep.csv"),
+                .join("results/sweep/sweep.csv"),
             opts.case_file
                 .parent()
                 .unwrap_or(Path::new("."))
@@ -260,7 +260,7 @@ where
         };
         let Some(file) = file else {
             eprintln!(
-                "error: --target-error: no sweep of `{}` found (validation/{}/sweep/sweep.csv \
+                "error: --target-error: no sweep of `{}` found (validation/{}/results/sweep/sweep.csv \
                  or sweep/sweep.csv beside the case); run `seawall sweep` or give --sweep FILE",
                 scene.name, scene.name
             );

@@ -65,7 +65,7 @@ enum Command {
         /// e.g. 0.03), from the case's sweep.
         #[arg(long, value_name = "E")]
         target_error: Option<f64>,
-        /// The sweep to read [default: validation/<case name>/sweep/sweep.csv, or
+        /// The sweep to read [default: validation/<case name>/results/sweep/sweep.csv, or
         /// sweep/sweep.csv beside the case file].
         #[arg(long, value_name = "FILE", requires = "target_error")]
         sweep: Option<PathBuf>,

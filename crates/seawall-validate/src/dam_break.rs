@@ -16,13 +16,13 @@ use seawall_run::gauges::Front;
 use seawall_run::run_scene;
 
 /// The case, embedded so that validation runs from any directory.
-pub const CASE: &str = include_str!("../../../cases/dam_break_2d.yaml");
+pub const CASE: &str = include_str!("../../../validation/dam_break_2d/case.yaml");
 /// The case file's path in the repository.
-pub const FILE: &str = "cases/dam_break_2d.yaml";
+pub const FILE: &str = "validation/dam_break_2d/case.yaml";
 const MARTIN_MOYCE: &str =
-    include_str!("../../../validation/dam_break_2d/martin_moyce_1952_surge_n2_2_table.csv");
+    include_str!("../../../validation/dam_break_2d/reference/martin_moyce_1952_surge_n2_2_table.csv");
 const KOSHIZUKA_OKA: &str =
-    include_str!("../../../validation/dam_break_2d/koshizuka_oka_1996_surge_pysph.csv");
+    include_str!("../../../validation/dam_break_2d/reference/koshizuka_oka_1996_surge_pysph.csv");
 
 /// Mean absolute relative error of Z over the experimental points with T up to this.
 const T_MAX: f64 = 3.0;

@@ -11,11 +11,11 @@ use crate::reference::read_csv;
 use crate::runner::{Control, elevation_gauge, run_case, write_metrics};
 
 /// The case, embedded so that validation runs from any directory.
-pub const CASE: &str = include_str!("../../../validation/floating_box_2d/floating_box_2d.yaml");
+pub const CASE: &str = include_str!("../../../validation/floating_box_2d/case.yaml");
 
 /// The case file's path in the repository (the label of its errors; its geometry files
 /// are read relative to it).
-pub const FILE: &str = "validation/floating_box_2d/floating_box_2d.yaml";
+pub const FILE: &str = "validation/floating_box_2d/case.yaml";
 
 /// Target: relative error of the mean draft over the last two periods.
 const TOLERANCE: f64 = 0.02;

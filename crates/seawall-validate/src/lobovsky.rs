@@ -15,28 +15,28 @@ use crate::runner::{Control, gauge_rows, print_verdict, run_case, stopped_run, w
 use seawall_run::frames::write_json;
 
 /// The case, embedded so that validation runs from any directory.
-pub const CASE: &str = include_str!("../../../validation/lobovsky_2d/lobovsky_2d.yaml");
+pub const CASE: &str = include_str!("../../../validation/lobovsky_2d/case.yaml");
 /// The case file's path in the repository (the label of its errors; its geometry files
 /// are read relative to it).
-pub const FILE: &str = "validation/lobovsky_2d/lobovsky_2d.yaml";
+pub const FILE: &str = "validation/lobovsky_2d/case.yaml";
 const EVENT5: &str =
-    include_str!("../../../validation/lobovsky_2d/lobovsky_2014_H300_pressure_event5_subset.csv");
+    include_str!("../../../validation/lobovsky_2d/reference/lobovsky_2014_H300_pressure_event5_subset.csv");
 const DIGITIZED: [(&str, &str); 3] = [
     (
         "P1",
-        include_str!("../../../validation/lobovsky_2d/lobovsky_2014_H300_P1_pysph_digitized.csv"),
+        include_str!("../../../validation/lobovsky_2d/reference/lobovsky_2014_H300_P1_pysph_digitized.csv"),
     ),
     (
         "P3",
-        include_str!("../../../validation/lobovsky_2d/lobovsky_2014_H300_P3_pysph_digitized.csv"),
+        include_str!("../../../validation/lobovsky_2d/reference/lobovsky_2014_H300_P3_pysph_digitized.csv"),
     ),
     (
         "P4",
-        include_str!("../../../validation/lobovsky_2d/lobovsky_2014_H300_P4_pysph_digitized.csv"),
+        include_str!("../../../validation/lobovsky_2d/reference/lobovsky_2014_H300_P4_pysph_digitized.csv"),
     ),
 ];
 const WATER_LEVELS: &str =
-    include_str!("../../../validation/lobovsky_2d/lobovsky_2014_H300_water_levels.csv");
+    include_str!("../../../validation/lobovsky_2d/reference/lobovsky_2014_H300_water_levels.csv");
 
 /// The case's pressure gauges and their event-5 columns.
 const SENSORS: [(&str, &str); 3] = [("P1", "P1_z3mm"), ("P3", "P3_z30mm"), ("P4", "P4_z80mm")];

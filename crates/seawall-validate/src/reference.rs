@@ -141,7 +141,7 @@ mod tests {
     use std::path::PathBuf;
 
     fn data_dir() -> PathBuf {
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../validation/dam_break_2d")
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../validation/dam_break_2d/reference")
     }
 
     #[test]

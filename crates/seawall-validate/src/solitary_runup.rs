@@ -15,17 +15,17 @@ use crate::reference::{Series, read_csv};
 use crate::runner::{Control, Resume, run_case_sampling, write_metrics};
 
 /// The case, embedded so that validation runs from any directory.
-pub const CASE: &str = include_str!("../../../validation/solitary_runup/solitary_runup.yaml");
+pub const CASE: &str = include_str!("../../../validation/solitary_runup/case.yaml");
 /// The lab's maximum run-ups, copied from `../shared/data` with their source lines.
 const RUNUP_LAB: &str =
-    include_str!("../../../validation/solitary_runup/synolakis_1987_runup_lab.csv");
+    include_str!("../../../validation/solitary_runup/reference/synolakis_1987_runup_lab.csv");
 /// The lab's free-surface profiles, copied likewise.
 const PROFILES_LAB: &str =
-    include_str!("../../../validation/solitary_runup/synolakis_1987_profiles_lab.csv");
+    include_str!("../../../validation/solitary_runup/reference/synolakis_1987_profiles_lab.csv");
 
 /// The case file's path in the repository (the label of its errors; its geometry files
 /// are read relative to it).
-pub const FILE: &str = "validation/solitary_runup/solitary_runup.yaml";
+pub const FILE: &str = "validation/solitary_runup/case.yaml";
 
 /// The profiles are sampled in memory during the run.
 const RESUME: Resume = Resume::Refused {
@@ -259,12 +259,12 @@ pub fn validate(
     let lab_runups = Series::parse(
         "lab runs",
         RUNUP_LAB,
-        "validation/solitary_runup/synolakis_1987_runup_lab.csv",
+        "validation/solitary_runup/reference/synolakis_1987_runup_lab.csv",
     )?;
     let lab_profiles = Series::parse(
         "lab profiles",
         PROFILES_LAB,
-        "validation/solitary_runup/synolakis_1987_profiles_lab.csv",
+        "validation/solitary_runup/reference/synolakis_1987_profiles_lab.csv",
     )?;
     let mut sets = Vec::new();
     if quick {

@@ -15,12 +15,12 @@ use seawall_run::frames::write_json;
 use seawall_run::memory::peak_resident_bytes;
 
 /// The case, embedded so that validation runs from any directory.
-pub const CASE: &str = include_str!("../../../cases/spheric2_dam_break_3d.yaml");
+pub const CASE: &str = include_str!("../../../validation/spheric2/case.yaml");
 /// The case file's path in the repository (the label of its errors; its geometry files
 /// are read relative to it).
-pub const FILE: &str = "cases/spheric2_dam_break_3d.yaml";
+pub const FILE: &str = "validation/spheric2/case.yaml";
 const REFERENCE: &str =
-    include_str!("../../../validation/spheric2/spheric_test2_kleefsman2005_subset.csv");
+    include_str!("../../../validation/spheric2/reference/spheric_test2_kleefsman2005_subset.csv");
 const REFERENCE_FILE: &str = "spheric_test2_kleefsman2005_subset.csv";
 
 /// The case's height gauges: name, x \[m\], and the reference column it is compared with.

@@ -1,4 +1,4 @@
-# The Synolakis (1987) run-up case of solitary_runup.yaml with the wave made as in the
+# The Synolakis (1987) run-up case of case.yaml with the wave made as in the
 # laboratory: by a piston paddle at the offshore end following Goring's (1978) law for a
 # solitary wave of H/d = 0.3 (stroke sqrt(16 H d / 3) = 1.26 d), instead of the initial
 # condition. Run with `seawall run`; the wave height reaching the beach is read at the

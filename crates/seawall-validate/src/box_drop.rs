@@ -18,15 +18,21 @@ use crate::runner::{Control, elevation_gauge, run_case, write_metrics};
 /// The case, embedded so that validation runs from any directory.
 pub const CASE: &str = include_str!("../../../validation/box_drop_2d/case.yaml");
 
-/// The case file's path in the repository (the label of its errors; its geometry files
-/// are read relative to it).
-pub const FILE: &str = "validation/box_drop_2d/case.yaml";
+/// The case file's absolute path: the label of its errors, and where the geometry files it
+/// names are read from, from any directory.
+pub const FILE: &str = concat!(
+    env!("SEAWALL_REPOSITORY"),
+    "/validation/box_drop_2d/case.yaml"
+);
 
 /// The 3D case (the box in a tank 0.4 m wide), embedded.
 pub const CASE_3D: &str = include_str!("../../../validation/box_drop_3d/case.yaml");
 
-/// The 3D case file's path in the repository.
-pub const FILE_3D: &str = "validation/box_drop_3d/case.yaml";
+/// The 3D case file's absolute path, as [`FILE`].
+pub const FILE_3D: &str = concat!(
+    env!("SEAWALL_REPOSITORY"),
+    "/validation/box_drop_3d/case.yaml"
+);
 
 /// The 3D tank's width [m].
 const WIDTH_3D: f64 = 0.4;

@@ -13,10 +13,14 @@ use crate::runner::{Control, print_verdict, run_case, write_metrics};
 
 /// The case, embedded so that validation runs from any directory.
 pub const CASE: &str = include_str!("../../../validation/box_impact_3d/case.yaml");
-/// The case file's path in the repository (the label of its errors; its geometry files
-/// are read relative to it).
-pub const FILE: &str = "validation/box_impact_3d/case.yaml";
-const REFERENCE: &str = include_str!("../../../validation/box_impact_3d/reference/yeh_petroff_3d_force.csv");
+/// The case file's absolute path: the label of its errors, and where the geometry files it
+/// names are read from, from any directory.
+pub const FILE: &str = concat!(
+    env!("SEAWALL_REPOSITORY"),
+    "/validation/box_impact_3d/case.yaml"
+);
+const REFERENCE: &str =
+    include_str!("../../../validation/box_impact_3d/reference/yeh_petroff_3d_force.csv");
 const REFERENCE_FILE: &str = "yeh_petroff_3d_force.csv";
 
 /// Targets: the peak force's relative error and its time's error \[s\].

@@ -17,10 +17,15 @@ use seawall_run::run_scene;
 
 /// The case, embedded so that validation runs from any directory.
 pub const CASE: &str = include_str!("../../../validation/dam_break_2d/case.yaml");
-/// The case file's path in the repository.
-pub const FILE: &str = "validation/dam_break_2d/case.yaml";
-const MARTIN_MOYCE: &str =
-    include_str!("../../../validation/dam_break_2d/reference/martin_moyce_1952_surge_n2_2_table.csv");
+/// The case file's absolute path: the label of its errors, and where the geometry files it
+/// names are read from, from any directory.
+pub const FILE: &str = concat!(
+    env!("SEAWALL_REPOSITORY"),
+    "/validation/dam_break_2d/case.yaml"
+);
+const MARTIN_MOYCE: &str = include_str!(
+    "../../../validation/dam_break_2d/reference/martin_moyce_1952_surge_n2_2_table.csv"
+);
 const KOSHIZUKA_OKA: &str =
     include_str!("../../../validation/dam_break_2d/reference/koshizuka_oka_1996_surge_pysph.csv");
 

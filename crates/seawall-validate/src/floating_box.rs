@@ -13,9 +13,12 @@ use crate::runner::{Control, elevation_gauge, run_case, write_metrics};
 /// The case, embedded so that validation runs from any directory.
 pub const CASE: &str = include_str!("../../../validation/floating_box_2d/case.yaml");
 
-/// The case file's path in the repository (the label of its errors; its geometry files
-/// are read relative to it).
-pub const FILE: &str = "validation/floating_box_2d/case.yaml";
+/// The case file's absolute path: the label of its errors, and where the geometry files it
+/// names are read from, from any directory.
+pub const FILE: &str = concat!(
+    env!("SEAWALL_REPOSITORY"),
+    "/validation/floating_box_2d/case.yaml"
+);
 
 /// Target: relative error of the mean draft over the last two periods.
 const TOLERANCE: f64 = 0.02;

@@ -16,23 +16,33 @@ use seawall_run::frames::write_json;
 
 /// The case, embedded so that validation runs from any directory.
 pub const CASE: &str = include_str!("../../../validation/lobovsky_2d/case.yaml");
-/// The case file's path in the repository (the label of its errors; its geometry files
-/// are read relative to it).
-pub const FILE: &str = "validation/lobovsky_2d/case.yaml";
-const EVENT5: &str =
-    include_str!("../../../validation/lobovsky_2d/reference/lobovsky_2014_H300_pressure_event5_subset.csv");
+/// The case file's absolute path: the label of its errors, and where the geometry files it
+/// names are read from, from any directory.
+pub const FILE: &str = concat!(
+    env!("SEAWALL_REPOSITORY"),
+    "/validation/lobovsky_2d/case.yaml"
+);
+const EVENT5: &str = include_str!(
+    "../../../validation/lobovsky_2d/reference/lobovsky_2014_H300_pressure_event5_subset.csv"
+);
 const DIGITIZED: [(&str, &str); 3] = [
     (
         "P1",
-        include_str!("../../../validation/lobovsky_2d/reference/lobovsky_2014_H300_P1_pysph_digitized.csv"),
+        include_str!(
+            "../../../validation/lobovsky_2d/reference/lobovsky_2014_H300_P1_pysph_digitized.csv"
+        ),
     ),
     (
         "P3",
-        include_str!("../../../validation/lobovsky_2d/reference/lobovsky_2014_H300_P3_pysph_digitized.csv"),
+        include_str!(
+            "../../../validation/lobovsky_2d/reference/lobovsky_2014_H300_P3_pysph_digitized.csv"
+        ),
     ),
     (
         "P4",
-        include_str!("../../../validation/lobovsky_2d/reference/lobovsky_2014_H300_P4_pysph_digitized.csv"),
+        include_str!(
+            "../../../validation/lobovsky_2d/reference/lobovsky_2014_H300_P4_pysph_digitized.csv"
+        ),
     ),
 ];
 const WATER_LEVELS: &str =

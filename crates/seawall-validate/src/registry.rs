@@ -27,8 +27,8 @@ pub struct Validation {
     pub name: &'static str,
     /// Its embedded case text, to check the overrides before any run.
     pub case: &'static str,
-    /// The case file's path in the repository, which names the case in errors and anchors
-    /// the geometry files it reads.
+    /// The case file's absolute path, which names the case in errors and anchors the
+    /// geometry files it reads, so that the validation runs from any directory.
     pub file: &'static str,
     /// Its `validation.yaml` ([`Spec`]).
     pub spec: &'static str,
@@ -189,5 +189,29 @@ pub fn run(
             "unknown validation case `{name}`; known: {}, {STABILITY}",
             validation_names()
         )),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The tests run in the crate's directory, not the repository's root: every case, the
+    /// geometry files it reads included, builds from there.
+    #[test]
+    fn every_case_builds_from_outside_the_repository_root() {
+        assert_ne!(
+            std::env::current_dir().unwrap(),
+            Path::new(env!("SEAWALL_REPOSITORY"))
+        );
+        for v in &VALIDATIONS {
+            assert!(Path::new(v.file).is_absolute(), "{}", v.file);
+            let case = seawall_case::parse_str(v.case, v.file, &[]).unwrap();
+            let built = match case.dimension() {
+                2 => case.build::<2>().map(|s| s.positions.len()),
+                _ => case.build::<3>().map(|s| s.positions.len()),
+            };
+            assert!(built.unwrap_or_else(|e| panic!("{e}")) > 0, "{}", v.name);
+        }
     }
 }

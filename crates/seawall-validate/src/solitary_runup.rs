@@ -23,9 +23,12 @@ const RUNUP_LAB: &str =
 const PROFILES_LAB: &str =
     include_str!("../../../validation/solitary_runup/reference/synolakis_1987_profiles_lab.csv");
 
-/// The case file's path in the repository (the label of its errors; its geometry files
-/// are read relative to it).
-pub const FILE: &str = "validation/solitary_runup/case.yaml";
+/// The case file's absolute path: the label of its errors, and where the geometry files it
+/// names are read from, from any directory.
+pub const FILE: &str = concat!(
+    env!("SEAWALL_REPOSITORY"),
+    "/validation/solitary_runup/case.yaml"
+);
 
 /// The profiles are sampled in memory during the run.
 const RESUME: Resume = Resume::Refused {

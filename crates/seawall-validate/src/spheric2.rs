@@ -16,9 +16,9 @@ use seawall_run::memory::peak_resident_bytes;
 
 /// The case, embedded so that validation runs from any directory.
 pub const CASE: &str = include_str!("../../../validation/spheric2/case.yaml");
-/// The case file's path in the repository (the label of its errors; its geometry files
-/// are read relative to it).
-pub const FILE: &str = "validation/spheric2/case.yaml";
+/// The case file's absolute path: the label of its errors, and where the geometry files it
+/// names are read from, from any directory.
+pub const FILE: &str = concat!(env!("SEAWALL_REPOSITORY"), "/validation/spheric2/case.yaml");
 const REFERENCE: &str =
     include_str!("../../../validation/spheric2/reference/spheric_test2_kleefsman2005_subset.csv");
 const REFERENCE_FILE: &str = "spheric_test2_kleefsman2005_subset.csv";

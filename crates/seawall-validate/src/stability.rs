@@ -33,19 +33,28 @@ const RESUME: Resume = Resume::Refused {
 /// The coarse dam break (studies 1, 2, 6), a/dp = 10 for `--quick` (20).
 const DAM_BREAK: CaseFile = CaseFile {
     text: include_str!("../../../validation/stability/case_dam_break.yaml"),
-    file: "validation/stability/case_dam_break.yaml",
+    file: concat!(
+        env!("SEAWALL_REPOSITORY"),
+        "/validation/stability/case_dam_break.yaml"
+    ),
     quick_dp: 0.005715,
 };
 /// The still tank (studies 3, 5, 6), H/dp = 10 for `--quick` (20).
 const STILL_TANK: CaseFile = CaseFile {
     text: include_str!("../../../validation/stability/case_still_tank.yaml"),
-    file: "validation/stability/case_still_tank.yaml",
+    file: concat!(
+        env!("SEAWALL_REPOSITORY"),
+        "/validation/stability/case_still_tank.yaml"
+    ),
     quick_dp: 0.01,
 };
 /// The block thrown at a wall (study 4), 10 particles across it for `--quick` (20).
 const WALL_IMPACT: CaseFile = CaseFile {
     text: include_str!("../../../validation/stability/case_wall_impact.yaml"),
-    file: "validation/stability/case_wall_impact.yaml",
+    file: concat!(
+        env!("SEAWALL_REPOSITORY"),
+        "/validation/stability/case_wall_impact.yaml"
+    ),
     quick_dp: 0.01,
 };
 

@@ -13,15 +13,19 @@ use crate::runner::{Control, print_verdict, run_case, write_metrics};
 
 /// The case, embedded so that validation runs from any directory.
 pub const CASE: &str = include_str!("../../../validation/wedge_entry_2d/case.yaml");
-const EXPERIMENT: &str =
-    include_str!("../../../validation/wedge_entry_2d/reference/wedge_entry_yettou2006_velocity.csv");
+const EXPERIMENT: &str = include_str!(
+    "../../../validation/wedge_entry_2d/reference/wedge_entry_yettou2006_velocity.csv"
+);
 const BEM: &str = include_str!(
     "../../../validation/wedge_entry_2d/reference/wedge_entry_zhao_faltinsen1993_bem_velocity.csv"
 );
 
-/// The case file's path in the repository (the label of its errors; its geometry files
-/// are read relative to it).
-pub const FILE: &str = "validation/wedge_entry_2d/case.yaml";
+/// The case file's absolute path: the label of its errors, and where the geometry files it
+/// names are read from, from any directory.
+pub const FILE: &str = concat!(
+    env!("SEAWALL_REPOSITORY"),
+    "/validation/wedge_entry_2d/case.yaml"
+);
 
 /// Target: mean relative error of the downward velocity over the experimental record.
 const TOLERANCE: f64 = 0.05;

@@ -108,7 +108,9 @@ fn validation_cases(dir: &Path) -> Vec<PathBuf> {
     yaml_files(dir)
         .into_iter()
         .filter(|p| {
-            let stem = p.file_stem().map_or(String::new(), |s| s.to_string_lossy().into());
+            let stem = p
+                .file_stem()
+                .map_or(String::new(), |s| s.to_string_lossy().into());
             stem == "case" || stem.starts_with("case_")
         })
         .collect()
@@ -123,7 +125,10 @@ fn validation_cases_load_and_build() {
         .filter(|p| p.join("validation.yaml").is_file())
         .collect();
     dirs.sort();
-    assert!(dirs.len() >= 10, "expected the validation folders, found {dirs:?}");
+    assert!(
+        dirs.len() >= 10,
+        "expected the validation folders, found {dirs:?}"
+    );
     for dir in dirs {
         // Every YAML file of a folder is its spec or one of its cases.
         let cases = validation_cases(&dir);

@@ -2,5 +2,9 @@
 title: Box dropped into a tank, the wave it makes (2D)
 metric: "|crest speed between the gauges over sqrt(g (D + A)) - 1| (crest_celerity_m_per_s, solitary_celerity_m_per_s): no measurement exists, the solitary celerity is the analytic reference"
 quick:
+  # The box's gap to the end wall follows the spacing (dp/2).
+  set: ["resolution.dp=0.01"]
   expect: pass
   checks: bodies, wall contact and gauges at dp = 0.01 m; the box reaches the bed, no fluid leaves the tank, a crest passes both gauges
+results:
+  metrics: metrics_dp005.json

@@ -2,5 +2,9 @@
 title: Box dropped into a narrow tank, the wave it makes (3D)
 metric: "|crest speed between the gauges over sqrt(g (D + A)) - 1| (crest_celerity_m_per_s, solitary_celerity_m_per_s), as box_drop_2d"
 quick:
+  # The box's gaps to the end and side walls follow the spacing (dp/2).
+  set: ["resolution.dp=0.04"]
   expect: pass
   checks: the same as box_drop_2d in 3D at dp = D/5; the box reaches the bed, no fluid leaves the tank, a crest passes both gauges
+results:
+  metrics: metrics_dp002.json

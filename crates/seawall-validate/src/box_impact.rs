@@ -4,12 +4,17 @@
 
 use std::path::Path;
 
+use seawall_case::GaugeKind;
+use seawall_case::schema::ShapeKind;
+use serde::Deserialize;
 use serde_json::json;
 
 use crate::chart::{Panel, line_panels};
+use crate::facts::only_gauge;
 use crate::metrics::{first_crossing, peak, time_average};
 use crate::reference::{Series, read_csv};
 use crate::runner::{Control, print_verdict, run_case, write_metrics};
+use crate::spec::Spec;
 
 /// The case, embedded so that validation runs from any directory.
 pub const CASE: &str = include_str!("../../../validation/box_impact_3d/case.yaml");
@@ -23,31 +28,60 @@ const REFERENCE: &str =
     include_str!("../../../validation/box_impact_3d/reference/yeh_petroff_3d_force.csv");
 const REFERENCE_FILE: &str = "yeh_petroff_3d_force.csv";
 
-/// Targets: the peak force's relative error and its time's error \[s\].
-const TOLERANCE_PEAK: f64 = 0.20;
-const TOLERANCE_PEAK_TIME: f64 = 0.05;
-/// The window of the reported mean force \[s\].
-const MEAN_WINDOW: (f64, f64) = (0.8, 1.2);
-/// The force at which the surge counts as arrived \[N\] (reported).
-const ARRIVAL_FORCE: f64 = 5.0;
-/// The quick (CI) mode: dp = 0.02 m (about 9 000 particles) up to t = 0.6 s, past the
-/// peak, with a dry bed (one layer of 2 cm would be twice the wet bed's depth).
-const QUICK: [&str; 3] = [
-    "resolution.dp=0.02",
-    "time.end=0.6",
-    "fluid_regions=[{shape: box, min: [0, 0, 0], max: [0.4, 0.61, 0.3]}]",
-];
+/// Its `validation.yaml`.
+pub const SPEC: &str = include_str!("../../../validation/box_impact_3d/validation.yaml");
 
-/// The figures of one force record `(t, F)`: its peak and time, the mean over
-/// [`MEAN_WINDOW`], and its arrival, each up to `t_end`.
-fn figures(pts: &[(f64, f64)], t_end: f64) -> serde_json::Value {
+/// The targets of `validation.yaml`.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Targets {
+    /// The peak force's relative error.
+    tolerance_peak: f64,
+    /// The error of its time \[s\].
+    tolerance_peak_time_s: f64,
+}
+
+/// The analysis of `validation.yaml`.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Analysis {
+    /// The window of the reported mean force \[s\].
+    mean_window_s: (f64, f64),
+    /// The force at which the surge counts as arrived \[N\] (reported).
+    arrival_force_n: f64,
+}
+
+/// Its spec.
+fn spec() -> Result<Spec<Targets, Analysis>, String> {
+    Spec::parse(SPEC, "validation/box_impact_3d/validation.yaml")
+}
+
+/// The figures of one force record `(t, F)`: its peak and time, the mean over the
+/// analysis' window, and its arrival, each up to `t_end`.
+fn figures(pts: &[(f64, f64)], t_end: f64, a: &Analysis) -> serde_json::Value {
     let p = peak(pts, t_end);
+    let (t0, t1) = a.mean_window_s;
     json!({
         "peak_n": p.map(|p| p.1),
         "peak_time_s": p.map(|p| p.0),
-        "mean_n": time_average(pts, MEAN_WINDOW.0, MEAN_WINDOW.1),
-        "arrival_s": first_crossing(pts, ARRIVAL_FORCE),
+        "mean_n": time_average(pts, t0, t1),
+        "arrival_s": first_crossing(pts, a.arrival_force_n),
     })
+}
+
+/// The override that leaves the bed dry: the case's fluid regions but the first, the
+/// column (a box), left out.
+fn dry_bed(sets: &[String]) -> Result<String, String> {
+    let case = seawall_case::parse_str(CASE, FILE, sets).map_err(|e| e.to_string())?;
+    match case.spec().fluid_regions.first() {
+        Some(r) if r.shape == ShapeKind::Box => match (&r.min, &r.max) {
+            (Some(min), Some(max)) => Ok(format!(
+                "fluid_regions=[{{shape: box, min: {min:?}, max: {max:?}}}]"
+            )),
+            _ => Err(format!("{FILE}: fluid_regions[0] has no min and max")),
+        },
+        _ => Err(format!("{FILE}: fluid_regions[0] is not the column, a box")),
+    }
 }
 
 /// Run the validation into `out`; returns whether the peak force and its time meet their
@@ -58,16 +92,20 @@ pub fn validate(
     overrides: &[String],
     ctl: &Control,
 ) -> Result<bool, String> {
-    let mut sets: Vec<String> = Vec::new();
+    let spec = spec()?;
+    let (targets, analysis) = (spec.targets()?, spec.analysis()?);
+    let mut sets = Vec::new();
     if quick {
-        sets.extend(QUICK.iter().map(|s| s.to_string()));
+        sets = spec.quick.set.clone();
+        sets.push(dry_bed(&sets)?);
     }
     sets.extend(overrides.iter().cloned());
     let (scene, report) = run_case::<3>(CASE, FILE, &sets, out, ctl)?;
     let t_end = scene.end_time;
-    let sim = read_csv(&out.join("gauges").join("F.csv"))?
+    let force = only_gauge(&scene, "force", |k| matches!(k, GaugeKind::Force { .. }))?;
+    let sim = read_csv(&out.join("gauges").join(format!("{force}.csv")))?
         .pairs("time_s", "fx_n")
-        .ok_or("gauges/F.csv: no time_s, fx_n columns")?;
+        .ok_or(format!("gauges/{force}.csv: no time_s, fx_n columns"))?;
     let reference = Series::parse("yeh_petroff", REFERENCE, REFERENCE_FILE)?
         .pairs("t [s]", "F [N]")
         .ok_or(format!("{REFERENCE_FILE}: no `t [s]`, `F [N]` columns"))?;
@@ -77,8 +115,8 @@ pub fn validate(
     };
     let peak_error = (fs - fr) / fr;
     let time_error = ts - tr;
-    let passed = peak_error.abs() <= TOLERANCE_PEAK
-        && time_error.abs() <= TOLERANCE_PEAK_TIME
+    let passed = peak_error.abs() <= targets.tolerance_peak
+        && time_error.abs() <= targets.tolerance_peak_time_s
         && report.escaped_particles == 0;
     let resolution = format!("dp = {} m", scene.params.dp);
     let sim_label = format!("seawall, {resolution}");
@@ -104,32 +142,38 @@ pub fn validate(
     )?;
     let metrics = json!({
         "case": "box_impact_3d",
-        "metric": "peak streamwise force on the column and its time against the digitized record; mean over 0.8-1.2 s and first time above 5 N reported",
+        "metric": format!(
+            "peak streamwise force on the column and its time against the digitized record; mean \
+             over {}-{} s and first time above {} N reported",
+            analysis.mean_window_s.0, analysis.mean_window_s.1, analysis.arrival_force_n
+        ),
         "resolution": resolution,
         "dp_m": scene.params.dp,
-        "seawall": figures(&sim, t_end),
-        "experiment": figures(&reference, t_end),
+        "seawall": figures(&sim, t_end, analysis),
+        "experiment": figures(&reference, t_end, analysis),
         "peak_error": peak_error,
         "peak_time_error_s": time_error,
-        "tolerance_peak": TOLERANCE_PEAK,
-        "tolerance_peak_time_s": TOLERANCE_PEAK_TIME,
+        "tolerance_peak": targets.tolerance_peak,
+        "tolerance_peak_time_s": targets.tolerance_peak_time_s,
         "passed": passed,
     });
     write_metrics(out, "box_impact_3d", &resolution, metrics.clone(), &report)?;
     let num = |v: &serde_json::Value| v.as_f64().map_or("-".into(), |v| format!("{v:.3}"));
     println!(
         "  peak force {fs:.2} N at {ts:.3} s against {fr:.2} N at {tr:.3} s: {:+.1} % (target \
-         {:.0} %), {time_error:+.3} s (target {TOLERANCE_PEAK_TIME} s)",
+         {:.0} %), {time_error:+.3} s (target {} s)",
         peak_error * 100.0,
-        TOLERANCE_PEAK * 100.0
+        targets.tolerance_peak * 100.0,
+        targets.tolerance_peak_time_s
     );
     println!(
-        "  mean force over {}-{} s (reported): {} N against {} N; above {ARRIVAL_FORCE} N from \
-         {} s against {} s",
-        MEAN_WINDOW.0,
-        MEAN_WINDOW.1,
+        "  mean force over {}-{} s (reported): {} N against {} N; above {} N from {} s against \
+         {} s",
+        analysis.mean_window_s.0,
+        analysis.mean_window_s.1,
         num(&metrics["seawall"]["mean_n"]),
         num(&metrics["experiment"]["mean_n"]),
+        analysis.arrival_force_n,
         num(&metrics["seawall"]["arrival_s"]),
         num(&metrics["experiment"]["arrival_s"])
     );
@@ -160,7 +204,8 @@ mod tests {
             (f - 33.1).abs() < 0.05 && (t - 0.396).abs() < 0.0015,
             "{f} {t}"
         );
-        let mean = time_average(&reference, MEAN_WINDOW.0, MEAN_WINDOW.1).unwrap();
+        let (t0, t1) = spec().unwrap().analysis().unwrap().mean_window_s;
+        let mean = time_average(&reference, t0, t1).unwrap();
         assert!((mean - 9.6).abs() < 0.3, "{mean}");
     }
 }

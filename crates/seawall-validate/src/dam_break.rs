@@ -5,12 +5,14 @@ use std::path::Path;
 
 use seawall_case::Scene;
 use seawall_fluid::Simulation;
+use serde::Deserialize;
 use serde_json::json;
 
 use crate::chart::surge_chart;
 use crate::metrics::{SHIFT_HI, SHIFT_LO, SHIFT_STEP, best_shift, mean_abs_rel_error};
 use crate::reference::Series;
 use crate::runner::{Control, Resume};
+use crate::spec::Spec;
 use seawall_run::frames::write_json;
 use seawall_run::gauges::Front;
 use seawall_run::run_scene;
@@ -29,12 +31,32 @@ const MARTIN_MOYCE: &str = include_str!(
 const KOSHIZUKA_OKA: &str =
     include_str!("../../../validation/dam_break_2d/reference/koshizuka_oka_1996_surge_pysph.csv");
 
-/// Mean absolute relative error of Z over the experimental points with T up to this.
-const T_MAX: f64 = 3.0;
-/// Target without a time shift.
-const TOLERANCE: f64 = 0.12;
-/// Target after the best time shift in `[SHIFT_LO, SHIFT_HI]`.
-const TOLERANCE_SHIFTED: f64 = 0.03;
+/// Its `validation.yaml`.
+pub const SPEC: &str = include_str!("../../../validation/dam_break_2d/validation.yaml");
+
+/// The targets of `validation.yaml`.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Targets {
+    /// The front's error without a time shift.
+    tolerance: f64,
+    /// The front's error after the best time shift in `[SHIFT_LO, SHIFT_HI]`.
+    tolerance_shifted: f64,
+}
+
+/// The analysis of `validation.yaml`.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Analysis {
+    /// The error is over the experimental points with T up to this.
+    t_max: f64,
+}
+
+/// Its spec.
+fn spec() -> Result<Spec<Targets, Analysis>, String> {
+    Spec::parse(SPEC, "validation/dam_break_2d/validation.yaml")
+}
+
 /// Front samples every this much T.
 const SAMPLE_DT: f64 = 0.005;
 
@@ -93,12 +115,9 @@ pub fn validate(
     overrides: &[String],
     ctl: &Control,
 ) -> Result<bool, String> {
-    let mut sets: Vec<String> = Vec::new();
-    if quick {
-        // a / dp = 20: the coarse resolution of the convergence table, for CI.
-        sets.push("resolution.dp=0.0028575".into());
-    }
-    sets.extend(overrides.iter().cloned());
+    let spec = spec()?;
+    let (targets, t_max) = (spec.targets()?, spec.analysis()?.t_max);
+    let sets = spec.sets(quick, overrides);
     let resume = Resume::Refused {
         case: "dam_break_2d",
         what: "the surge front",
@@ -126,10 +145,10 @@ pub fn validate(
         mm.column("Z").ok_or("no Z column")?,
     );
     let (st, sz): (Vec<f64>, Vec<f64>) = front.samples.iter().copied().unzip();
-    let error = mean_abs_rel_error(&st, &sz, rt, rz, T_MAX, 0.0)
+    let error = mean_abs_rel_error(&st, &sz, rt, rz, t_max, 0.0)
         .ok_or("the front was never on the floor")?;
-    let (shift, shifted) = best_shift(&st, &sz, rt, rz, T_MAX, SHIFT_LO, SHIFT_HI, SHIFT_STEP);
-    let passed = error <= TOLERANCE && shifted <= TOLERANCE_SHIFTED;
+    let (shift, shifted) = best_shift(&st, &sz, rt, rz, t_max, SHIFT_LO, SHIFT_HI, SHIFT_STEP);
+    let passed = error <= targets.tolerance && shifted <= targets.tolerance_shifted;
     let a_over_dp = front.a / scene.params.dp;
 
     let mm_pts = mm.pairs("T", "Z").ok_or("no T/Z")?;
@@ -156,12 +175,12 @@ pub fn validate(
 
     let metrics = json!({
         "case": "dam_break_2d",
-        "metric": "mean absolute relative error of the surge front Z over Martin & Moyce (1952) n²=2 points with T <= 3",
+        "metric": format!("mean absolute relative error of the surge front Z over Martin & Moyce (1952) n²=2 points with T <= {t_max}"),
         "error": error,
         "error_shifted": shifted,
         "best_shift": shift,
-        "tolerance": TOLERANCE,
-        "tolerance_shifted": TOLERANCE_SHIFTED,
+        "tolerance": targets.tolerance,
+        "tolerance_shifted": targets.tolerance_shifted,
         "passed": passed,
         "a_over_dp": a_over_dp,
         "particles": report.particles,
@@ -192,11 +211,24 @@ pub fn validate(
     println!(
         "  front error {:.2} % (target {:.0} %), {:.2} % after the best shift {shift:.3} (target {:.0} %): {}",
         error * 100.0,
-        TOLERANCE * 100.0,
+        targets.tolerance * 100.0,
         shifted * 100.0,
-        TOLERANCE_SHIFTED * 100.0,
+        targets.tolerance_shifted * 100.0,
         if passed { "PASSED" } else { "FAILED" }
     );
     println!("  wrote {}", out.join("metrics.json").display());
     Ok(passed)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_spec_gives_the_targets() {
+        let spec = spec().unwrap();
+        let targets = spec.targets().unwrap();
+        assert_eq!((targets.tolerance, targets.tolerance_shifted), (0.12, 0.03));
+        assert_eq!(spec.analysis().unwrap().t_max, 3.0);
+    }
 }

@@ -4,11 +4,14 @@
 
 use std::path::Path;
 
+use serde::Deserialize;
 use serde_json::json;
 
 use crate::chart::surge_chart;
+use crate::facts::{body, box_density, box_size, still_water_level};
 use crate::reference::read_csv;
 use crate::runner::{Control, elevation_gauge, run_case, write_metrics};
+use crate::spec::Spec;
 
 /// The case, embedded so that validation runs from any directory.
 pub const CASE: &str = include_str!("../../../validation/floating_box_2d/case.yaml");
@@ -20,14 +23,29 @@ pub const FILE: &str = concat!(
     "/validation/floating_box_2d/case.yaml"
 );
 
-/// Target: relative error of the mean draft over the last two periods.
-const TOLERANCE: f64 = 0.02;
-/// Box height [m], density ratio, and the analytic heave period estimate [s] (README).
-const HEIGHT: f64 = 0.2;
-const DENSITY_RATIO: f64 = 0.5;
-const PERIOD_ESTIMATE: f64 = 0.938;
-/// The quick (CI) resolution [m].
-const QUICK_DP: f64 = 0.02;
+/// Its `validation.yaml`.
+pub const SPEC: &str = include_str!("../../../validation/floating_box_2d/validation.yaml");
+
+/// The targets of `validation.yaml`.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Targets {
+    /// The relative error of the mean draft over the last two periods.
+    tolerance: f64,
+}
+
+/// The analysis of `validation.yaml`.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Analysis {
+    /// The analytic heave period \[s\] (README), over two of which the draft is averaged.
+    heave_period_estimate_s: f64,
+}
+
+/// Its spec.
+fn spec() -> Result<Spec<Targets, Analysis>, String> {
+    Spec::parse(SPEC, "validation/floating_box_2d/validation.yaml")
+}
 
 /// Times at which `y - mean` crosses zero upwards (linear interpolation).
 fn up_crossings(t: &[f64], y: &[f64], mean: f64) -> Vec<f64> {
@@ -49,17 +67,26 @@ pub fn validate(
     overrides: &[String],
     ctl: &Control,
 ) -> Result<bool, String> {
+    let spec = spec()?;
+    let tolerance = spec.targets()?.tolerance;
+    let period_estimate = spec.analysis()?.heave_period_estimate_s;
     let mut sets = Vec::new();
     if quick {
-        sets.push(format!("resolution.dp={QUICK_DP}"));
-        sets.push(format!(
-            "bodies[0].position=[1.0,{}]",
-            1.0 + 0.5 * QUICK_DP + 0.1
-        ));
+        // The box's bottom dp/2 above the still water at the quick run's dp, as in the case.
+        sets = spec.quick.set.clone();
+        let probe = seawall_case::parse_str(CASE, FILE, &sets).map_err(|e| e.to_string())?;
+        let probe = probe.build::<2>().map_err(|e| e.to_string())?;
+        let b = body(&probe, "box")?;
+        let y = still_water_level(&probe)? + 0.5 * probe.params.dp + 0.5 * box_size(b)?[1];
+        sets.push(format!("bodies[0].position=[{},{y}]", b.position[0]));
     }
     sets.extend(overrides.iter().cloned());
     let (scene, report) = run_case::<2>(CASE, FILE, &sets, out, ctl)?;
     let dp = scene.params.dp;
+    let b = body(&scene, "box")?;
+    let height = box_size(b)?[1];
+    let density = box_density(b)?;
+    let density_ratio = density / scene.params.rho0;
     // The mean of the two elevation gauges of the case, away from the box.
     let (left, right) = (
         elevation_gauge(out, "eta_left")?,
@@ -83,22 +110,22 @@ pub fn validate(
     let draft: Vec<(f64, f64)> = t
         .iter()
         .zip(y)
-        .map(|(&ti, &yi)| (ti, level_at(ti) - (yi - 0.5 * HEIGHT)))
+        .map(|(&ti, &yi)| (ti, level_at(ti) - (yi - 0.5 * height)))
         .collect();
     let end = t.last().copied().unwrap_or(0.0);
     let tail: Vec<f64> = draft
         .iter()
-        .filter(|(ti, _)| *ti >= end - 2.0 * PERIOD_ESTIMATE)
+        .filter(|(ti, _)| *ti >= end - 2.0 * period_estimate)
         .map(|d| d.1)
         .collect();
     let mean_draft = tail.iter().sum::<f64>() / tail.len().max(1) as f64;
-    let expected = DENSITY_RATIO * HEIGHT;
+    let expected = density_ratio * height;
     let error = (mean_draft - expected).abs() / expected;
     // Heave about the final mean position of the centre.
     let y_tail: Vec<f64> = t
         .iter()
         .zip(y)
-        .filter(|(ti, _)| **ti >= end - 2.0 * PERIOD_ESTIMATE)
+        .filter(|(ti, _)| **ti >= end - 2.0 * period_estimate)
         .map(|(_, yi)| *yi)
         .collect();
     let y_mean = y_tail.iter().sum::<f64>() / y_tail.len().max(1) as f64;
@@ -119,12 +146,12 @@ pub fn validate(
         .collect();
     let decays = amplitudes.len() >= 2 && amplitudes.windows(2).all(|a| a[1] < a[0]);
     let decrement: Vec<f64> = amplitudes.windows(2).map(|a| (a[0] / a[1]).ln()).collect();
-    let passed = error <= TOLERANCE && decays;
+    let passed = error <= tolerance && decays;
 
     let heave: Vec<(f64, f64)> = t
         .iter()
         .zip(y)
-        .map(|(&ti, &yi)| (ti, yi - 0.5 * HEIGHT))
+        .map(|(&ti, &yi)| (ti, yi - 0.5 * height))
         .collect();
     let level: Vec<(f64, f64)> = surface.clone();
     let archimedes: Vec<(f64, f64)> = surface.iter().map(|&(ti, l)| (ti, l - expected)).collect();
@@ -135,7 +162,7 @@ pub fn validate(
     surge_chart(
         &out.join("heave.svg"),
         &format!(
-            "Floating box (500 kg/m³): draft error {:.2} %, heave period {}",
+            "Floating box ({density} kg/m³): draft error {:.2} %, heave period {}",
             error * 100.0,
             period.map_or("n/a".into(), |p| format!("{p:.3} s"))
         ),
@@ -151,9 +178,9 @@ pub fn validate(
         "draft_m": mean_draft,
         "draft_expected_m": expected,
         "error": error,
-        "tolerance": TOLERANCE,
+        "tolerance": tolerance,
         "heave_period_s": period,
-        "heave_period_estimate_s": PERIOD_ESTIMATE,
+        "heave_period_estimate_s": period_estimate,
         "amplitudes_m": amplitudes,
         "log_decrement": decrement,
         "decays": decays,
@@ -169,14 +196,34 @@ pub fn validate(
     )?;
     println!(
         "  draft {:.4} m vs {:.4} m: error {:.2} % (target {:.0} %); heave decays: {decays}; \
-         period {} (estimate {PERIOD_ESTIMATE} s): {}",
+         period {} (estimate {period_estimate} s): {}",
         mean_draft,
         expected,
         error * 100.0,
-        TOLERANCE * 100.0,
+        tolerance * 100.0,
         period.map_or("n/a".into(), |p| format!("{p:.3} s")),
         if passed { "PASSED" } else { "FAILED" }
     );
     println!("  wrote {}", out.join("metrics.json").display());
     Ok(passed)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_scene_gives_the_readme_set_up() {
+        let spec = spec().unwrap();
+        assert_eq!(spec.analysis().unwrap().heave_period_estimate_s, 0.938);
+        // A 0.2 m box of 500 kg/m^3 in 1 m of water: the Archimedes draft 0.1 m.
+        let s = seawall_case::parse_str(CASE, FILE, &[])
+            .unwrap()
+            .build::<2>()
+            .unwrap();
+        let b = body(&s, "box").unwrap();
+        assert_eq!(still_water_level(&s).unwrap(), 1.0);
+        assert_eq!(box_size(b).unwrap()[1], 0.2);
+        assert_eq!(box_density(b).unwrap() / s.params.rho0, 0.5);
+    }
 }

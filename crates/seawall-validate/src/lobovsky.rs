@@ -6,12 +6,15 @@ use std::path::Path;
 use std::time::SystemTime;
 
 use seawall_case::Scene;
+use serde::Deserialize;
 use serde_json::json;
 
 use crate::chart::{Panel, line_panels};
+use crate::facts::gauge_point;
 use crate::metrics::{first_crossing, mean_abs_error, peak, time_average};
 use crate::reference::Series;
 use crate::runner::{Control, gauge_rows, print_verdict, run_case, stopped_run, write_metrics};
+use crate::spec::Spec;
 use seawall_run::frames::write_json;
 
 /// The case, embedded so that validation runs from any directory.
@@ -48,26 +51,45 @@ const DIGITIZED: [(&str, &str); 3] = [
 const WATER_LEVELS: &str =
     include_str!("../../../validation/lobovsky_2d/reference/lobovsky_2014_H300_water_levels.csv");
 
+/// Its `validation.yaml`.
+pub const SPEC: &str = include_str!("../../../validation/lobovsky_2d/validation.yaml");
+
 /// The case's pressure gauges and their event-5 columns.
 const SENSORS: [(&str, &str); 3] = [("P1", "P1_z3mm"), ("P3", "P3_z30mm"), ("P4", "P4_z80mm")];
-/// The case's water-level gauges, their reference columns and positions [mm].
-const LEVELS: [(&str, &str, u32); 4] = [
-    ("H1", "H1_x300mm", 300),
-    ("H2", "H2_x865mm", 865),
-    ("H3", "H3_x1114mm", 1114),
-    ("H4", "H4_x1362mm", 1362),
+/// The case's water-level gauges and their reference columns.
+const LEVELS: [(&str, &str); 4] = [
+    ("H1", "H1_x300mm"),
+    ("H2", "H2_x865mm"),
+    ("H3", "H3_x1114mm"),
+    ("H4", "H4_x1362mm"),
 ];
-/// The quasi-static plateau: the time average of p/(rho g H) over this window of T.
-const PLATEAU: (f64, f64) = (3.0, 5.5);
-/// The impact time: the first T at which p/(rho g H) reaches this.
-const THRESHOLD: f64 = 0.5;
-/// Targets: relative errors against event 5.
-const TOLERANCE_PLATEAU: f64 = 0.10;
-const TOLERANCE_IMPACT: f64 = 0.05;
-/// The quick (CI) resolution [m]: H / 30.
-const QUICK_DP: f64 = 0.01;
-/// The impact chart's window of T.
-const IMPACT_WINDOW: (f64, f64) = (2.0, 3.5);
+
+/// The targets of `validation.yaml`: relative errors against event 5.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Targets {
+    /// Of the P1 plateau.
+    tolerance_plateau: f64,
+    /// Of the P1 impact time.
+    tolerance_impact_time: f64,
+}
+
+/// The analysis of `validation.yaml`.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Settings {
+    /// The quasi-static plateau: the time average of p/(rho g H) over this window of T.
+    plateau: (f64, f64),
+    /// The impact time: the first T at which p/(rho g H) reaches this.
+    impact_threshold: f64,
+    /// The impact chart's window of T.
+    impact_window: (f64, f64),
+}
+
+/// Its spec.
+fn spec() -> Result<Spec<Targets, Settings>, String> {
+    Spec::parse(SPEC, "validation/lobovsky_2d/validation.yaml")
+}
 
 /// `(T, value)` of a reference file's columns `T` and `column`.
 fn reference(series: &Series, column: &str) -> Result<Vec<(f64, f64)>, String> {
@@ -90,6 +112,8 @@ struct Analysis {
     t_end: f64,
     /// Per pressure gauge: name, seawall, event 5, digitized.
     sensors: Vec<Curves>,
+    /// Per pressure gauge, its height above the floor \[mm\].
+    heights_mm: Vec<f64>,
     /// Per water-level gauge: name, reference column, x [mm], seawall, reference, and the
     /// mean absolute error with its number of points.
     levels: Vec<Level>,
@@ -98,6 +122,8 @@ struct Analysis {
     plateau_ref: [f64; 2],
     impact: Option<f64>,
     impact_ref: [f64; 2],
+    targets: Targets,
+    settings: Settings,
 }
 
 type Curves = (
@@ -109,7 +135,7 @@ type Curves = (
 type Level = (
     &'static str,
     &'static str,
-    u32,
+    f64,
     Vec<(f64, f64)>,
     Vec<(f64, f64)>,
     Option<(f64, usize)>,
@@ -119,7 +145,12 @@ impl Analysis {
     /// Reads the gauges of the run of `scene` in `out` up to `t_stop` [s] and the
     /// references, and computes the figures.
     fn new(out: &Path, scene: &Scene<2>, t_stop: f64) -> Result<Self, String> {
+        let spec = spec()?;
+        let (targets, settings) = (spec.targets()?.clone(), spec.analysis()?.clone());
+        let (plateau, threshold) = (settings.plateau, settings.impact_threshold);
         let depth = scene.depth;
+        // The case's floor is z = 0.
+        let mm = |name: &str, axis: usize| gauge_point(scene, name).map(|p| p[axis] * 1e3);
         let g = scene.params.gravity[1].abs();
         let time_scale = (g / depth).sqrt();
         let pressure_scale = scene.params.rho0 * g * depth;
@@ -138,7 +169,9 @@ impl Analysis {
             "lobovsky_2014_H300_pressure_event5_subset.csv",
         )?;
         let mut sensors = Vec::new();
+        let mut heights_mm = Vec::new();
         for ((name, column), (_, digitized)) in SENSORS.iter().zip(DIGITIZED) {
+            heights_mm.push(mm(name, 1)?);
             let file = format!("lobovsky_2014_H300_{name}_pysph_digitized.csv");
             sensors.push((
                 *name,
@@ -153,30 +186,33 @@ impl Analysis {
             "lobovsky_2014_H300_water_levels.csv",
         )?;
         let mut levels = Vec::new();
-        for (name, column, x_mm) in LEVELS {
+        for (name, column) in LEVELS {
             let sim = record(name, "eta_m", depth)?;
             let reference = reference(&levels_ref, column)?;
             let error = mean_abs_error(&sim, &reference, t_end);
-            levels.push((name, column, x_mm, sim, reference, error));
+            levels.push((name, column, mm(name, 0)?, sim, reference, error));
         }
         let (p1, p1_event5, p1_digitized) = (&sensors[0].1, &sensors[0].2, &sensors[0].3);
         let plateau_ref = [
-            time_average(p1_event5, PLATEAU.0, PLATEAU.1).ok_or("event 5: no plateau")?,
-            time_average(p1_digitized, PLATEAU.0, PLATEAU.1).ok_or("digitized P1: no plateau")?,
+            time_average(p1_event5, plateau.0, plateau.1).ok_or("event 5: no plateau")?,
+            time_average(p1_digitized, plateau.0, plateau.1).ok_or("digitized P1: no plateau")?,
         ];
         let impact_ref = [
-            first_crossing(p1_event5, THRESHOLD).ok_or("event 5: no impact")?,
-            first_crossing(p1_digitized, THRESHOLD).ok_or("digitized P1: no impact")?,
+            first_crossing(p1_event5, threshold).ok_or("event 5: no impact")?,
+            first_crossing(p1_digitized, threshold).ok_or("digitized P1: no impact")?,
         ];
         Ok(Self {
             resolution: format!("H/dp = {:.0}", depth / scene.params.dp),
             t_end,
-            plateau: time_average(p1, PLATEAU.0, PLATEAU.1),
-            impact: first_crossing(p1, THRESHOLD),
+            plateau: time_average(p1, plateau.0, plateau.1),
+            impact: first_crossing(p1, threshold),
             sensors,
+            heights_mm,
             levels,
             plateau_ref,
             impact_ref,
+            targets,
+            settings,
         })
     }
 
@@ -195,23 +231,26 @@ impl Analysis {
     fn targets_met(&self) -> bool {
         let [plateau, _] = self.plateau_errors();
         let [impact, _] = self.impact_errors();
-        plateau.is_some_and(|e| e.abs() <= TOLERANCE_PLATEAU)
-            && impact.is_some_and(|e| e.abs() <= TOLERANCE_IMPACT)
+        plateau.is_some_and(|e| e.abs() <= self.targets.tolerance_plateau)
+            && impact.is_some_and(|e| e.abs() <= self.targets.tolerance_impact_time)
     }
 
     /// Writes `pressure.svg`, `impact.svg` and `water_levels.svg` into `out`.
     fn charts(&self, out: &Path) -> Result<(), String> {
         let sim_label = format!("seawall, {}", self.resolution);
         let x_label = "T = t sqrt(g/H)";
+        let sensor_labels: Vec<String> = self
+            .sensors
+            .iter()
+            .zip(&self.heights_mm)
+            .map(|((name, ..), z)| format!("{name} (z = {z:.0} mm): p/(rho g H)"))
+            .collect();
         let pressure_panels: Vec<Panel> = self
             .sensors
             .iter()
-            .map(|(name, sim, ev5, dig)| Panel {
-                y_label: match *name {
-                    "P1" => "P1 (z = 3 mm): p/(rho g H)",
-                    "P3" => "P3 (z = 30 mm): p/(rho g H)",
-                    _ => "P4 (z = 80 mm): p/(rho g H)",
-                },
+            .zip(&sensor_labels)
+            .map(|((_, sim, ev5, dig), label)| Panel {
+                y_label: label,
                 curves: vec![
                     (sim_label.as_str(), sim.as_slice()),
                     ("Lobovsky et al. 2014, event 5", ev5.as_slice()),
@@ -237,15 +276,18 @@ impl Analysis {
         )?;
         line_panels(
             &out.join("impact.svg"),
-            "Lobovsky dam break: the impact on P1 (z = 3 mm)",
+            &format!(
+                "Lobovsky dam break: the impact on P1 (z = {:.0} mm)",
+                self.heights_mm[0]
+            ),
             x_label,
-            IMPACT_WINDOW,
+            self.settings.impact_window,
             &pressure_panels[..1],
         )?;
         let labels: Vec<String> = self
             .levels
             .iter()
-            .map(|(name, _, x_mm, ..)| format!("{name} (x = {x_mm} mm): h/H"))
+            .map(|(name, _, x_mm, ..)| format!("{name} (x = {x_mm:.0} mm): h/H"))
             .collect();
         let level_panels: Vec<Panel> = self
             .levels
@@ -270,11 +312,12 @@ impl Analysis {
 
     /// The figures as JSON, with `passed`.
     fn metrics(&self, passed: bool) -> serde_json::Value {
+        let (plateau, threshold) = (self.settings.plateau, self.settings.impact_threshold);
         let figures = |pts: &[(f64, f64)]| {
             let peak = peak(pts, self.t_end);
             json!({
-                "plateau": time_average(pts, PLATEAU.0, PLATEAU.1),
-                "impact_time": first_crossing(pts, THRESHOLD),
+                "plateau": time_average(pts, plateau.0, plateau.1),
+                "impact_time": first_crossing(pts, threshold),
                 "peak": peak.map(|p| p.1),
                 "peak_time": peak.map(|p| p.0),
             })
@@ -307,22 +350,28 @@ impl Analysis {
         let [impact_error, impact_error_digitized] = self.impact_errors();
         json!({
             "case": "lobovsky_2d",
-            "metric": "P1 (z = 3 mm): relative errors against event 5 of the quasi-static plateau (time average of p/(rho g H) over T = t sqrt(g/H) in [3, 5.5]) and of the impact time (first T with p/(rho g H) >= 0.5); peaks reported, not judged; water levels: mean absolute error of h/H",
+            "metric": format!(
+                "P1 (z = {:.0} mm): relative errors against event 5 of the quasi-static plateau \
+                 (time average of p/(rho g H) over T = t sqrt(g/H) in [{}, {}]) and of the impact \
+                 time (first T with p/(rho g H) >= {threshold}); peaks reported, not judged; water \
+                 levels: mean absolute error of h/H",
+                self.heights_mm[0], plateau.0, plateau.1
+            ),
             "resolution": self.resolution,
             "plateau": self.plateau,
             "plateau_event5": self.plateau_ref[0],
             "plateau_digitized": self.plateau_ref[1],
             "plateau_error": plateau_error,
             "plateau_error_digitized": plateau_error_digitized,
-            "plateau_window": PLATEAU,
+            "plateau_window": plateau,
             "impact_time": self.impact,
             "impact_time_event5": self.impact_ref[0],
             "impact_time_digitized": self.impact_ref[1],
             "impact_time_error": impact_error,
             "impact_time_error_digitized": impact_error_digitized,
-            "impact_threshold": THRESHOLD,
-            "tolerance_plateau": TOLERANCE_PLATEAU,
-            "tolerance_impact_time": TOLERANCE_IMPACT,
+            "impact_threshold": threshold,
+            "tolerance_plateau": self.targets.tolerance_plateau,
+            "tolerance_impact_time": self.targets.tolerance_impact_time,
             "sensors": sensors,
             "water_levels": levels,
             "t_end": self.t_end,
@@ -336,25 +385,26 @@ impl Analysis {
         let num = |v: Option<f64>| v.map_or("-".into(), |v| format!("{v:.3}"));
         let [plateau, plateau_digitized] = self.plateau_errors();
         let [impact, impact_digitized] = self.impact_errors();
+        let (window, threshold) = (self.settings.plateau, self.settings.impact_threshold);
         println!(
             "  P1 plateau (mean p/(rho g H), T in [{}, {}]): {} against {:.3} (event 5): {} \
              (target {:.0} %); against {:.3} (digitized): {}",
-            PLATEAU.0,
-            PLATEAU.1,
+            window.0,
+            window.1,
             num(self.plateau),
             self.plateau_ref[0],
             pct(plateau),
-            TOLERANCE_PLATEAU * 100.0,
+            self.targets.tolerance_plateau * 100.0,
             self.plateau_ref[1],
             pct(plateau_digitized)
         );
         println!(
-            "  P1 impact (first T with p/(rho g H) >= {THRESHOLD}): {} against {:.3} (event 5): \
+            "  P1 impact (first T with p/(rho g H) >= {threshold}): {} against {:.3} (event 5): \
              {} (target {:.0} %); against {:.3} (digitized): {}",
             num(self.impact),
             self.impact_ref[0],
             pct(impact),
-            TOLERANCE_IMPACT * 100.0,
+            self.targets.tolerance_impact_time * 100.0,
             self.impact_ref[1],
             pct(impact_digitized)
         );
@@ -368,15 +418,15 @@ impl Analysis {
                 show(peak(sim, self.t_end)),
                 show(peak(ev5, self.t_end)),
                 show(peak(dig, self.t_end)),
-                num(time_average(sim, PLATEAU.0, PLATEAU.1)),
-                num(time_average(ev5, PLATEAU.0, PLATEAU.1))
+                num(time_average(sim, window.0, window.1)),
+                num(time_average(ev5, window.0, window.1))
             );
         }
         let levels: Vec<String> = self
             .levels
             .iter()
             .map(|(name, _, x_mm, _, _, error)| {
-                format!("{name} (x = {x_mm} mm) {}", num(error.map(|e| e.0)))
+                format!("{name} (x = {x_mm:.0} mm) {}", num(error.map(|e| e.0)))
             })
             .collect();
         println!(
@@ -397,11 +447,7 @@ pub fn validate(
     overrides: &[String],
     ctl: &Control,
 ) -> Result<bool, String> {
-    let mut sets = Vec::new();
-    if quick {
-        sets.push(format!("resolution.dp={QUICK_DP}"));
-    }
-    sets.extend(overrides.iter().cloned());
+    let sets = spec()?.sets(quick, overrides);
     let started = SystemTime::now();
     match run_case::<2>(CASE, FILE, &sets, out, ctl) {
         Ok((scene, report)) => {
@@ -456,24 +502,32 @@ mod tests {
         assert_eq!(scene.depth, 0.3);
         let names: Vec<&str> = scene.gauges.iter().map(|g| g.name.as_str()).collect();
         assert_eq!(names, ["P1", "P3", "P4", "H1", "H2", "H3", "H4"]);
+        // The gauges stand where the reference columns say.
+        assert_eq!(gauge_point(&scene, "P3").unwrap()[1], 0.03);
+        assert_eq!(gauge_point(&scene, "H3").unwrap()[0], 1.114);
+        let spec = spec().unwrap();
+        let (window, threshold) = {
+            let a = spec.analysis().unwrap();
+            (a.plateau, a.impact_threshold)
+        };
         // Event 5 (the subset): plateau 0.707 (0.70695 over all 25 001 rows), impact at
         // T = 2.4446, peak 3.044 at T = 2.4546; the digitized P1: 0.635, 2.428.
         let event5 = Series::parse("event5", EVENT5, "event5").unwrap();
         assert_eq!(event5.len(), 3760);
         let p1 = reference(&event5, "P1_z3mm").unwrap();
-        let plateau = time_average(&p1, PLATEAU.0, PLATEAU.1).unwrap();
+        let plateau = time_average(&p1, window.0, window.1).unwrap();
         assert!((plateau - 0.70696).abs() < 1e-4, "{plateau}");
-        let impact = first_crossing(&p1, THRESHOLD).unwrap();
+        let impact = first_crossing(&p1, threshold).unwrap();
         assert!((impact - 2.4446).abs() < 1e-4, "{impact}");
         assert_eq!(peak(&p1, 10.0), Some((2.45462, 3.0441)));
         let digitized = Series::parse("P1", DIGITIZED[0].1, "P1").unwrap();
         let d1 = reference(&digitized, "p_over_rhogH").unwrap();
-        let plateau = time_average(&d1, PLATEAU.0, PLATEAU.1).unwrap();
+        let plateau = time_average(&d1, window.0, window.1).unwrap();
         assert!((plateau - 0.6353).abs() < 1e-4, "{plateau}");
-        let impact = first_crossing(&d1, THRESHOLD).unwrap();
+        let impact = first_crossing(&d1, threshold).unwrap();
         assert!((impact - 2.4279).abs() < 1e-4, "{impact}");
         let levels = Series::parse("levels", WATER_LEVELS, "levels").unwrap();
-        for (_, column, _) in LEVELS {
+        for (_, column) in LEVELS {
             assert!(reference(&levels, column).unwrap().len() > 500, "{column}");
         }
     }

@@ -15,7 +15,7 @@ use crate::{
 /// The name of the stability study, which `seawall validate` runs like a validation.
 pub const STABILITY: &str = "stability";
 /// The stability study's `validation.yaml`.
-pub const STABILITY_SPEC: &str = include_str!("../../../validation/stability/validation.yaml");
+pub const STABILITY_SPEC: &str = stability::SPEC;
 
 /// The signature of a validation: run it into the output directory (`--quick`, `--set`
 /// overrides, how to run); whether all its targets were met.
@@ -43,63 +43,63 @@ pub const VALIDATIONS: [Validation; 9] = [
         case: dam_break::CASE,
         file: dam_break::FILE,
         run: dam_break::validate,
-        spec: include_str!("../../../validation/dam_break_2d/validation.yaml"),
+        spec: dam_break::SPEC,
     },
     Validation {
         name: "wedge_entry_2d",
         case: wedge_entry::CASE,
         file: wedge_entry::FILE,
         run: wedge_entry::validate,
-        spec: include_str!("../../../validation/wedge_entry_2d/validation.yaml"),
+        spec: wedge_entry::SPEC,
     },
     Validation {
         name: "floating_box_2d",
         case: floating_box::CASE,
         file: floating_box::FILE,
         run: floating_box::validate,
-        spec: include_str!("../../../validation/floating_box_2d/validation.yaml"),
+        spec: floating_box::SPEC,
     },
     Validation {
         name: "box_drop_2d",
         case: box_drop::CASE,
         file: box_drop::FILE,
         run: box_drop::validate,
-        spec: include_str!("../../../validation/box_drop_2d/validation.yaml"),
+        spec: box_drop::SPEC,
     },
     Validation {
         name: "box_drop_3d",
         case: box_drop::CASE_3D,
         file: box_drop::FILE_3D,
         run: box_drop::validate_3d,
-        spec: include_str!("../../../validation/box_drop_3d/validation.yaml"),
+        spec: box_drop::SPEC_3D,
     },
     Validation {
         name: "box_impact_3d",
         case: box_impact::CASE,
         file: box_impact::FILE,
         run: box_impact::validate,
-        spec: include_str!("../../../validation/box_impact_3d/validation.yaml"),
+        spec: box_impact::SPEC,
     },
     Validation {
         name: "lobovsky_2d",
         case: lobovsky::CASE,
         file: lobovsky::FILE,
         run: lobovsky::validate,
-        spec: include_str!("../../../validation/lobovsky_2d/validation.yaml"),
+        spec: lobovsky::SPEC,
     },
     Validation {
         name: "solitary_runup",
         case: solitary_runup::CASE,
         file: solitary_runup::FILE,
         run: solitary_runup::validate,
-        spec: include_str!("../../../validation/solitary_runup/validation.yaml"),
+        spec: solitary_runup::SPEC,
     },
     Validation {
         name: "spheric2",
         case: spheric2::CASE,
         file: spheric2::FILE,
         run: spheric2::validate,
-        spec: include_str!("../../../validation/spheric2/validation.yaml"),
+        spec: spheric2::SPEC,
     },
 ];
 

@@ -318,16 +318,23 @@ pub fn html(r: &Report, out: &Path) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::spec::Quick;
+    use crate::spec::{Quick, Results};
 
     fn spec(expect: Expect) -> Spec {
         Spec {
             title: "a tank".into(),
             metric: Some("error (error)".into()),
             target_key: Some("tolerance".into()),
+            targets: None,
+            analysis: None,
             quick: Quick {
+                set: Vec::new(),
+                cases: Default::default(),
                 expect,
                 checks: "that it runs".into(),
+            },
+            results: Results {
+                metrics: "metrics.json".into(),
             },
         }
     }
@@ -409,7 +416,7 @@ mod tests {
     #[test]
     fn every_spec_parses() {
         for (name, text) in registry::all() {
-            let spec = Spec::parse(text, name).unwrap();
+            let spec: Spec = Spec::parse(text, name).unwrap();
             assert!(!spec.quick.checks.is_empty(), "{name}");
         }
     }

@@ -6,13 +6,17 @@
 
 use std::path::Path;
 
+use seawall_boundary::WallSpec;
+use seawall_case::{GaugeKind, Scene};
 use seawall_fluid::Simulation;
 use seawall_fluid::probes::Snapshot;
+use serde::Deserialize;
 use serde_json::json;
 
 use crate::chart::lines_chart;
 use crate::reference::{Series, read_csv};
 use crate::runner::{Control, Resume, run_case_sampling, write_metrics};
+use crate::spec::Spec;
 
 /// The case, embedded so that validation runs from any directory.
 pub const CASE: &str = include_str!("../../../validation/solitary_runup/case.yaml");
@@ -35,43 +39,98 @@ const RESUME: Resume = Resume::Refused {
     case: "solitary_runup",
     what: "the free-surface profile",
 };
-/// Still-water depth of the case [m], the beach's cot(beta), and the initial shoreline [m].
-const DEPTH: f64 = 1.0;
-const COT_BETA: f64 = 19.85;
-const SHORE_X: f64 = 69.85;
-/// The case's gravity [m/s^2], for the time unit T = sqrt(d/g).
-const GRAVITY: f64 = 9.81;
-/// The quick (CI) resolution [m]: d / 10.
-const QUICK_DP: f64 = 0.1;
-/// Lab runs within this relative distance of a case's H/d make its measured run-up.
-const LAB_WINDOW: f64 = 0.1;
+/// Its `validation.yaml`.
+pub const SPEC: &str = include_str!("../../../validation/solitary_runup/validation.yaml");
+
+/// The targets of `validation.yaml`: the run-up's relative error.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Targets {
+    /// A non-breaking wave's, against the run-up law.
+    tolerance_law: f64,
+    /// A breaking wave's, against the lab runs.
+    tolerance_lab: f64,
+}
+
+/// The analysis of `validation.yaml`.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Analysis {
+    /// Lab runs within this relative distance of a wave's H/d make its measured run-up.
+    lab_window: f64,
+    /// The waves compared.
+    waves: Vec<Wave>,
+}
 
 /// One wave of the validation.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
 struct Wave {
     /// H / d.
     height: f64,
     /// The lab's profile times t / T.
-    profile_times: &'static [f64],
+    profile_times: Vec<f64>,
     /// End of the run, t / T.
     end: f64,
     /// Whether the run-up law applies (a non-breaking wave).
     non_breaking: bool,
 }
 
-const WAVES: [Wave; 2] = [
-    Wave {
-        height: 0.0185,
-        profile_times: &[30.0, 40.0, 50.0, 60.0, 70.0],
-        end: 75.0,
-        non_breaking: true,
-    },
-    Wave {
-        height: 0.3,
-        profile_times: &[15.0, 20.0, 25.0, 30.0],
-        end: 37.5,
-        non_breaking: false,
-    },
-];
+/// Its spec.
+fn spec() -> Result<Spec<Targets, Analysis>, String> {
+    Spec::parse(SPEC, "validation/solitary_runup/validation.yaml")
+}
+
+/// The plane beach of the case.
+#[derive(Clone, Copy, Debug)]
+struct Beach {
+    /// The still-water depth d over the beach's toe \[m\].
+    depth: f64,
+    /// The beach's cot(beta).
+    cot_beta: f64,
+    /// Where the still water meets the beach, the initial shoreline \[m\].
+    shore_x: f64,
+}
+
+impl Beach {
+    /// The beach of `scene`: the segment of its walls that rises through the still-water
+    /// level of its run-up gauge.
+    fn of(scene: &Scene<2>) -> Result<Self, String> {
+        let level = scene
+            .gauges
+            .iter()
+            .find_map(|g| match g.kind {
+                GaugeKind::Runup { level, .. } => Some(level),
+                _ => None,
+            })
+            .ok_or_else(|| format!("{}: no run-up gauge", scene.name))?;
+        let segments: Vec<([f64; 2], [f64; 2])> = scene
+            .walls
+            .iter()
+            .filter_map(|w| match w {
+                WallSpec::Polyline { points } => Some(points),
+                _ => None,
+            })
+            .flat_map(|p| p.windows(2).map(|s| (s[0], s[1])))
+            .filter(|(a, b)| a[1] <= level && b[1] > level && b[0] > a[0])
+            .collect();
+        let [(toe, top)] = segments[..] else {
+            return Err(format!(
+                "{}: expected one wall segment rising through the still-water level {level} m \
+                 towards +x, found {}",
+                scene.name,
+                segments.len()
+            ));
+        };
+        let cot_beta = (top[0] - toe[0]) / (top[1] - toe[1]);
+        let depth = level - toe[1];
+        Ok(Self {
+            depth,
+            cot_beta,
+            shore_x: toe[0] + depth * cot_beta,
+        })
+    }
+}
 
 /// The run-up law of Synolakis (1987) for non-breaking solitary waves on a plane beach:
 /// `R/d = 2.831 sqrt(cot beta) (H/d)^(5/4)`.
@@ -81,25 +140,23 @@ pub fn synolakis_runup_law(h_over_d: f64, cot_beta: f64) -> f64 {
 
 /// The crest's initial distance from the shoreline over d: `X1/d = cot beta +
 /// arccosh(sqrt 20) / gamma`, `gamma = sqrt(3 H / 4 d)` (where `eta` at the toe is `H/20`).
-fn crest_offset(h_over_d: f64) -> f64 {
-    COT_BETA + 20f64.sqrt().acosh() / (0.75 * h_over_d).sqrt()
+fn crest_offset(h_over_d: f64, cot_beta: f64) -> f64 {
+    cot_beta + 20f64.sqrt().acosh() / (0.75 * h_over_d).sqrt()
 }
 
-/// The mean measured `R/d` of the lab runs whose `H/d` lies within [`LAB_WINDOW`] of
+/// The mean measured `R/d` of the lab runs whose `H/d` lies within `window` (relative) of
 /// `h_over_d`, and their number.
-fn lab_runup(lab: &Series, h_over_d: f64) -> Result<(f64, usize), String> {
+fn lab_runup(lab: &Series, h_over_d: f64, window: f64) -> Result<(f64, usize), String> {
     let pairs = lab
         .pairs("H_over_d", "R_over_d")
         .ok_or("synolakis_1987_runup_lab.csv: no H_over_d, R_over_d columns")?;
     let near: Vec<f64> = pairs
         .iter()
-        .filter(|(h, _)| (h / h_over_d - 1.0).abs() <= LAB_WINDOW)
+        .filter(|(h, _)| (h / h_over_d - 1.0).abs() <= window)
         .map(|(_, r)| *r)
         .collect();
     if near.is_empty() {
-        return Err(format!(
-            "no lab run within {LAB_WINDOW} of H/d = {h_over_d}"
-        ));
+        return Err(format!("no lab run within {window} of H/d = {h_over_d}"));
     }
     Ok((near.iter().sum::<f64>() / near.len() as f64, near.len()))
 }
@@ -111,16 +168,16 @@ type Profile = Vec<(f64, f64)>;
 type Readings = Vec<Option<f64>>;
 
 /// Samples the free surface of `snap` (a snapshot of a run at spacing `dp`) at `x/d` (from
-/// the shoreline, positive offshore): `eta/d`, or none where the gauge reads dry (water
-/// thinner than about a kernel support).
-fn surface(snap: &Snapshot<2>, dp: f64, x_over_d: &[f64]) -> Readings {
-    let dz = 0.25 * dp;
+/// the shoreline of `beach`, positive offshore): `eta/d`, or none where the gauge reads dry
+/// (water thinner than about a kernel support).
+fn surface(snap: &Snapshot<2>, dp: f64, beach: Beach, x_over_d: &[f64]) -> Readings {
+    let (d, dz) = (beach.depth, 0.25 * dp);
     x_over_d
         .iter()
         .map(|xd| {
-            let column = seawall_fluid::Vector::<2>::new(SHORE_X - xd * DEPTH, 0.0);
-            snap.surface_elevation(&column, (0.0, 2.0 * DEPTH), dz)
-                .map(|z| (z - DEPTH) / DEPTH)
+            let column = seawall_fluid::Vector::<2>::new(beach.shore_x - xd * d, 0.0);
+            snap.surface_elevation(&column, (0.0, 2.0 * d), dz)
+                .map(|z| (z - d) / d)
         })
         .collect()
 }
@@ -133,20 +190,26 @@ struct Outcome {
     profiles: Vec<(f64, Profile, Profile, f64)>,
 }
 
-/// Runs `wave` into `dir`.
+/// The case's scene with the overrides `sets`.
+fn build(sets: &[String]) -> Result<Scene<2>, String> {
+    let case = seawall_case::parse_str(CASE, FILE, sets).map_err(|e| e.to_string())?;
+    case.build::<2>().map_err(|e| e.to_string())
+}
+
+/// Runs `wave` on `beach` into `dir`, with the time unit `t_unit` = sqrt(d/g) \[s\].
 fn run_wave(
-    wave: &Wave,
+    (wave, beach, t_unit): (&Wave, Beach, f64),
     dir: &Path,
     sets: &[String],
     lab: &Series,
     ctl: &Control,
-) -> Result<(seawall_case::Scene<2>, seawall_run::RunReport, Outcome), String> {
-    let t_unit = (DEPTH / GRAVITY).sqrt();
+) -> Result<(Scene<2>, seawall_run::RunReport, Outcome), String> {
+    let d = beach.depth;
     let mut all = vec![
-        format!("fluid_regions[0].wave.height={}", wave.height * DEPTH),
+        format!("fluid_regions[0].wave.height={}", wave.height * d),
         format!(
             "fluid_regions[0].wave.crest={}",
-            SHORE_X - crest_offset(wave.height) * DEPTH
+            beach.shore_x - crest_offset(wave.height, beach.cot_beta) * d
         ),
         format!("time.end={}", wave.end * t_unit),
     ];
@@ -188,11 +251,17 @@ fn run_wave(
         let snap = Snapshot::of(sim);
         let dp = sim.params.dp;
         if zero.is_none() {
-            let labs = at_lab.iter().map(|xs| surface(&snap, dp, xs)).collect();
-            zero = Some((surface(&snap, dp, &grid), labs));
+            let labs = at_lab
+                .iter()
+                .map(|xs| surface(&snap, dp, beach, xs))
+                .collect();
+            zero = Some((surface(&snap, dp, beach, &grid), labs));
         }
         for k in due {
-            sampled[k] = Some([surface(&snap, dp, &grid), surface(&snap, dp, &at_lab[k])]);
+            sampled[k] = Some([
+                surface(&snap, dp, beach, &grid),
+                surface(&snap, dp, beach, &at_lab[k]),
+            ]);
         }
     };
     let (scene, report) = run_case_sampling::<2>(RESUME, CASE, FILE, &all, dir, ctl, &mut probe)?;
@@ -213,11 +282,12 @@ fn run_wave(
         .filter(|r| r.is_finite())
         .fold(f64::NEG_INFINITY, f64::max)
         - at_rest)
-        / DEPTH;
+        / d;
     let (zero_grid, zero_lab) = zero.ok_or("the run took no step")?;
     // The initial wave, eta/d at x/d from the shoreline.
     let gamma = (0.75 * wave.height).sqrt();
-    let initial = |x: f64| wave.height / (gamma * (x - crest_offset(wave.height))).cosh().powi(2);
+    let offset = crest_offset(wave.height, beach.cot_beta);
+    let initial = |x: f64| wave.height / (gamma * (x - offset)).cosh().powi(2);
     // A reading zeroed at rest: minus the standing offset of the settled surface at t = 0
     // (its reading there less the initial wave).
     let zeroed = |now: &[Option<f64>], rest: &[Option<f64>], xs: &[f64]| -> Readings {
@@ -269,25 +339,27 @@ pub fn validate(
         PROFILES_LAB,
         "validation/solitary_runup/reference/synolakis_1987_profiles_lab.csv",
     )?;
-    let mut sets = Vec::new();
-    if quick {
-        sets.push(format!("resolution.dp={QUICK_DP}"));
-    }
-    sets.extend(overrides.iter().cloned());
+    let spec = spec()?;
+    let (targets, analysis) = (spec.targets()?, spec.analysis()?);
+    let sets = spec.sets(quick, overrides);
+    let probe = build(&sets)?;
+    let beach = Beach::of(&probe)?;
+    let depth = beach.depth;
+    let t_unit = (depth / probe.params.gravity[1].abs()).sqrt();
 
     let mut passed = true;
     let mut runs = Vec::new();
     let mut sim_points = Vec::new();
-    for wave in WAVES.iter().filter(|w| !(quick && w.non_breaking)) {
+    for wave in analysis.waves.iter().filter(|w| !(quick && w.non_breaking)) {
         let dir = out.join(format!("h{}", wave.height));
-        let (scene, report, o) = run_wave(wave, &dir, &sets, &lab_profiles, ctl)?;
+        let (scene, report, o) = run_wave((wave, beach, t_unit), &dir, &sets, &lab_profiles, ctl)?;
         let dp = scene.params.dp;
-        let (lab, n_lab) = lab_runup(&lab_runups, wave.height)?;
-        let law = synolakis_runup_law(wave.height, COT_BETA);
+        let (lab, n_lab) = lab_runup(&lab_runups, wave.height, analysis.lab_window)?;
+        let law = synolakis_runup_law(wave.height, beach.cot_beta);
         let (reference, target, against) = if wave.non_breaking {
-            (law, 0.05, "the run-up law")
+            (law, targets.tolerance_law, "the run-up law")
         } else {
-            (lab, 0.10, "the lab runs")
+            (lab, targets.tolerance_lab, "the lab runs")
         };
         let error = (o.runup - reference).abs() / reference;
         let ok = if quick {
@@ -325,7 +397,7 @@ pub fn validate(
             &format!(
                 "Synolakis run-up, H/d = {}: free surface, d/dp = {:.0}",
                 wave.height,
-                DEPTH / dp
+                depth / dp
             ),
             &l,
             &r,
@@ -366,7 +438,7 @@ pub fn validate(
             "target": target,
             "profile_times_over_T": wave.profile_times,
             "profile_mean_abs_error_over_H": maes,
-            "d_over_dp": DEPTH / dp,
+            "d_over_dp": depth / dp,
             "particles": report.particles,
             "steps": report.steps,
             "wall_seconds": report.wall_seconds,
@@ -377,7 +449,7 @@ pub fn validate(
         write_metrics(
             &dir,
             "solitary_runup",
-            &format!("H/d = {}, d/dp = {:.0}", wave.height, DEPTH / dp),
+            &format!("H/d = {}, d/dp = {:.0}", wave.height, depth / dp),
             runs[runs.len() - 1].clone(),
             &report,
         )?;
@@ -389,12 +461,15 @@ pub fn validate(
     let law: Vec<(f64, f64)> = (1..=120)
         .map(|k| {
             let h = 0.005 * k as f64;
-            (h, synolakis_runup_law(h, COT_BETA))
+            (h, synolakis_runup_law(h, beach.cot_beta))
         })
         .collect();
     lines_chart(
         &out.join("runup.svg"),
-        "Synolakis (1987) run-up on a 1:19.85 beach: maximum R/d against H/d",
+        &format!(
+            "Synolakis (1987) run-up on a 1:{} beach: maximum R/d against H/d",
+            beach.cot_beta
+        ),
         &[("run-up law 2.831 sqrt(cot b) (H/d)^1.25", &law)],
         &[("lab (Synolakis 1987)", &lab), ("seawall", &sim_points)],
         "H/d",
@@ -414,18 +489,25 @@ mod tests {
     use super::*;
 
     #[test]
-    fn the_law_and_the_crest_offset_match_synolakis() {
+    fn the_beach_law_and_crest_offset_match_synolakis() {
+        // The case's beach: d = 1 m, 1:19.85, the shoreline at 50 + 19.85 m.
+        let beach = Beach::of(&build(&[]).unwrap()).unwrap();
+        assert_eq!(
+            (beach.depth, beach.cot_beta, beach.shore_x),
+            (1.0, 19.85, 69.85)
+        );
         // R/d at H/d = 0.0185: 2.831 * sqrt(19.85) * 0.0185^1.25.
-        let r = synolakis_runup_law(0.0185, COT_BETA);
+        let r = synolakis_runup_law(0.0185, beach.cot_beta);
         assert!((r - 0.086_06).abs() < 1e-5, "{r}");
         // X1/d = 19.85 + arccosh(sqrt 20) / sqrt(0.75 * 0.3).
-        assert!((crest_offset(0.3) - 24.4422).abs() < 1e-4);
+        assert!((crest_offset(0.3, beach.cot_beta) - 24.4422).abs() < 1e-4);
     }
 
     #[test]
     fn the_lab_runup_near_a_height_is_the_mean_of_the_runs_there() {
         let lab = Series::parse("lab", RUNUP_LAB, "test").unwrap();
-        let (r, n) = lab_runup(&lab, 0.0185).unwrap();
+        let window = spec().unwrap().analysis().unwrap().lab_window;
+        let (r, n) = lab_runup(&lab, 0.0185, window).unwrap();
         assert!(n >= 3);
         assert!(r > 0.06 && r < 0.09, "{r}");
     }

@@ -1,12 +1,19 @@
 //! `validation/<name>/validation.yaml`: what `seawall validate` and its report need to know
-//! of a validation beyond its case file.
+//! of a validation beyond its case file: the targets, and the windows and thresholds that
+//! belong to the experiment or its record rather than to the case. Positions and sizes are
+//! never here: the analyses read them from the scene the case builds.
+
+use std::collections::BTreeMap;
 
 use serde::Deserialize;
+use serde::de::{DeserializeOwned, IgnoredAny};
 
-/// A validation's spec.
+/// A validation's spec, with its own `targets:` and `analysis:` sections as `T` and `A`
+/// (each validation's types, which refuse unknown keys; [`IgnoredAny`] where only the
+/// shared fields are read).
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct Spec {
+pub struct Spec<T = IgnoredAny, A = IgnoredAny> {
     /// One line: the experiment and what is compared.
     pub title: String,
     /// The primary error: what the sweep's error column and the report show (none for the
@@ -16,14 +23,26 @@ pub struct Spec {
     /// The key of `metrics.json` holding the primary error's target, where it has one.
     #[serde(default)]
     pub target_key: Option<String>,
-    /// What the quick (coarse) run checks.
+    /// The targets, each a number `metrics.json` repeats under the same key.
+    pub targets: Option<T>,
+    /// The analysis' own figures: windows, thresholds, estimates.
+    pub analysis: Option<A>,
+    /// What the quick (coarse) run changes and checks.
     pub quick: Quick,
+    /// The committed results.
+    pub results: Results,
 }
 
-/// What the quick run of a validation checks, and what CI expects of it.
+/// What the quick run of a validation changes and checks, and what CI expects of it.
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Quick {
+    /// Its `--set` overrides, before the user's.
+    #[serde(default)]
+    pub set: Vec<String>,
+    /// Its overrides of each case of a study that runs several, by the case file's stem.
+    #[serde(default)]
+    pub cases: BTreeMap<String, Vec<String>>,
     /// What it must do.
     pub expect: Expect,
     /// In words, what it checks and what it does not.
@@ -40,9 +59,47 @@ pub enum Expect {
     Runs,
 }
 
-impl Spec {
+/// The committed results of a validation, under its `results/`.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Results {
+    /// The `metrics.json` of the run the README's status table shows.
+    pub metrics: String,
+}
+
+impl<T: DeserializeOwned, A: DeserializeOwned> Spec<T, A> {
     /// The spec in `text`, read from the file `file` (named in the error).
     pub fn parse(text: &str, file: &str) -> Result<Self, String> {
         serde_saphyr::from_str(text).map_err(|e| format!("{file}: {e}"))
     }
+
+    /// Its `targets:` section, which the validation requires.
+    pub fn targets(&self) -> Result<&T, String> {
+        self.targets
+            .as_ref()
+            .ok_or_else(|| format!("validation.yaml of `{}`: no `targets:`", self.title))
+    }
+
+    /// Its `analysis:` section, which the validation requires.
+    pub fn analysis(&self) -> Result<&A, String> {
+        self.analysis
+            .as_ref()
+            .ok_or_else(|| format!("validation.yaml of `{}`: no `analysis:`", self.title))
+    }
+
+    /// The overrides of a run: with `quick`, the quick run's, then `overrides`.
+    pub fn sets(&self, quick: bool, overrides: &[String]) -> Vec<String> {
+        let quick = if quick {
+            self.quick.set.as_slice()
+        } else {
+            &[]
+        };
+        quick.iter().chain(overrides).cloned().collect()
+    }
 }
+
+/// The `targets:` or `analysis:` section of a validation that has none: any key there is an
+/// error.
+#[derive(Clone, Copy, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Nothing {}

@@ -14,6 +14,7 @@ mod sound;
 pub mod tensile;
 mod viscosity;
 
+use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -22,6 +23,7 @@ use seawall_fluid::Simulation;
 use serde_json::Value;
 
 use crate::runner::{Control, Resume};
+use crate::spec::{Nothing, Spec};
 use seawall_run::frames::write_json;
 use seawall_run::{Interrupt, RunError, RunOptions};
 
@@ -30,50 +32,66 @@ const RESUME: Resume = Resume::Refused {
     case: "stability",
     what: "each study's indicator",
 };
-/// The coarse dam break (studies 1, 2, 6), a/dp = 10 for `--quick` (20).
+/// The study's `validation.yaml`.
+pub const SPEC: &str = include_str!("../../../validation/stability/validation.yaml");
+
+/// The coarse dam break (studies 1, 2, 6).
 const DAM_BREAK: CaseFile = CaseFile {
     text: include_str!("../../../validation/stability/case_dam_break.yaml"),
     file: concat!(
         env!("SEAWALL_REPOSITORY"),
         "/validation/stability/case_dam_break.yaml"
     ),
-    quick_dp: 0.005715,
+    stem: "case_dam_break",
 };
-/// The still tank (studies 3, 5, 6), H/dp = 10 for `--quick` (20).
+/// The still tank (studies 3, 5, 6).
 const STILL_TANK: CaseFile = CaseFile {
     text: include_str!("../../../validation/stability/case_still_tank.yaml"),
     file: concat!(
         env!("SEAWALL_REPOSITORY"),
         "/validation/stability/case_still_tank.yaml"
     ),
-    quick_dp: 0.01,
+    stem: "case_still_tank",
 };
-/// The block thrown at a wall (study 4), 10 particles across it for `--quick` (20).
+/// The block thrown at a wall (study 4).
 const WALL_IMPACT: CaseFile = CaseFile {
     text: include_str!("../../../validation/stability/case_wall_impact.yaml"),
     file: concat!(
         env!("SEAWALL_REPOSITORY"),
         "/validation/stability/case_wall_impact.yaml"
     ),
-    quick_dp: 0.01,
+    stem: "case_wall_impact",
 };
 
-/// An embedded case file, the name its errors carry and its `--quick` spacing.
+/// An embedded case file, the name its errors carry and its stem, which names its quick
+/// overrides in `validation.yaml`.
 #[derive(Clone, Copy)]
 struct CaseFile {
     text: &'static str,
     file: &'static str,
-    quick_dp: f64,
+    stem: &'static str,
+}
+
+/// The quick run's overrides of each case (`quick.cases` of `validation.yaml`), which names
+/// every case and only those.
+pub fn quick_sets() -> Result<BTreeMap<String, Vec<String>>, String> {
+    let file = "validation/stability/validation.yaml";
+    let spec: Spec<Nothing, Nothing> = Spec::parse(SPEC, file)?;
+    let mut stems = [DAM_BREAK, STILL_TANK, WALL_IMPACT].map(|c| c.stem);
+    stems.sort_unstable();
+    if !spec.quick.cases.keys().eq(stems) {
+        return Err(format!(
+            "{file}: quick.cases must name the cases {stems:?}, found {:?}",
+            spec.quick.cases.keys().collect::<Vec<_>>()
+        ));
+    }
+    Ok(spec.quick.cases)
 }
 
 impl CaseFile {
-    /// The overrides every run of this case starts from: its coarse spacing with `--quick`.
+    /// The overrides every run of this case starts from: its quick run's with `--quick`.
     fn base(&self, ctx: &Ctx) -> Vec<String> {
-        if ctx.quick {
-            vec![format!("resolution.dp={}", self.quick_dp)]
-        } else {
-            Vec::new()
-        }
+        ctx.quick_sets.get(self.stem).cloned().unwrap_or_default()
     }
 
     /// The scene of this case with the overrides `sets`.
@@ -192,6 +210,8 @@ pub struct Ctx {
     pub out: PathBuf,
     /// Coarse and short, fewer points (CI).
     pub quick: bool,
+    /// The quick run's overrides of each case, by its stem; none without `--quick`.
+    pub quick_sets: BTreeMap<String, Vec<String>>,
     /// Overrides of every run (`--set`), applied after the study's own.
     pub overrides: Vec<String>,
     /// Stops the studies' runs when triggered.
@@ -325,9 +345,11 @@ pub fn validate(
     ctl: &Control,
 ) -> Result<bool, String> {
     RESUME.check(ctl)?;
+    let quick_sets = quick_sets()?;
     let ctx = Ctx {
         out: out.to_path_buf(),
         quick,
+        quick_sets: if quick { quick_sets } else { BTreeMap::new() },
         overrides: overrides.to_vec(),
         interrupt: ctl.interrupt.clone(),
     };

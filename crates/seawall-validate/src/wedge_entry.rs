@@ -4,12 +4,16 @@
 
 use std::path::Path;
 
+use seawall_boundary::BodyMass;
+use serde::Deserialize;
 use serde_json::json;
 
 use crate::chart::surge_chart;
+use crate::facts::{body, still_water_level};
 use crate::metrics::mean_abs_rel_error;
 use crate::reference::{Series, read_csv};
 use crate::runner::{Control, print_verdict, run_case, write_metrics};
+use crate::spec::Spec;
 
 /// The case, embedded so that validation runs from any directory.
 pub const CASE: &str = include_str!("../../../validation/wedge_entry_2d/case.yaml");
@@ -27,13 +31,21 @@ pub const FILE: &str = concat!(
     "/validation/wedge_entry_2d/case.yaml"
 );
 
-/// Target: mean relative error of the downward velocity over the experimental record.
-const TOLERANCE: f64 = 0.05;
-/// The impact speed [m/s] and the still-water level [m] of the case.
-const V0: f64 = 5.05;
-const LEVEL: f64 = 1.1;
-/// The quick (CI) resolution [m].
-const QUICK_DP: f64 = 0.02;
+/// Its `validation.yaml`.
+pub const SPEC: &str = include_str!("../../../validation/wedge_entry_2d/validation.yaml");
+
+/// The targets of `validation.yaml`.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Targets {
+    /// The mean relative error of the downward velocity over the experimental record.
+    tolerance: f64,
+}
+
+/// Its spec.
+fn spec() -> Result<Spec<Targets, crate::spec::Nothing>, String> {
+    Spec::parse(SPEC, "validation/wedge_entry_2d/validation.yaml")
+}
 
 /// Run the validation into `out`; returns whether the target is met.
 pub fn validate(
@@ -42,25 +54,32 @@ pub fn validate(
     overrides: &[String],
     ctl: &Control,
 ) -> Result<bool, String> {
-    let probe = seawall_case::parse_str(CASE, FILE, overrides).map_err(|e| e.to_string())?;
-    let mut dp = probe.build::<2>().map_err(|e| e.to_string())?.params.dp;
-    let mut sets = Vec::new();
-    if quick {
-        dp = QUICK_DP;
-        sets.push(format!("resolution.dp={dp}"));
-    }
-    sets.extend(overrides.iter().cloned());
-    // The apex starts one dp above the still water; t = 0 of the experiment is the moment it
-    // reaches the surface, dp / V0 later.
-    sets.push(format!("bodies[0].position=[1.25,{}]", LEVEL + dp));
-    let (_, report) = run_case::<2>(CASE, FILE, &sets, out, ctl)?;
+    let spec = spec()?;
+    let tolerance = spec.targets()?.tolerance;
+    let mut sets = spec.sets(quick, overrides);
+    let probe = seawall_case::parse_str(CASE, FILE, &sets).map_err(|e| e.to_string())?;
+    let probe = probe.build::<2>().map_err(|e| e.to_string())?;
+    let dp = probe.params.dp;
+    let wedge = body(&probe, "wedge")?;
+    // The impact speed: the wedge's initial speed, downwards.
+    let v0 = -wedge.velocity[1];
+    // The apex (the body's origin) starts one dp above the still water; t = 0 of the
+    // experiment is the moment it reaches the surface, dp / v0 later.
+    sets.push(format!(
+        "bodies[0].position=[{},{}]",
+        wedge.position[0],
+        still_water_level(&probe)? + dp
+    ));
+    let (scene, report) = run_case::<2>(CASE, FILE, &sets, out, ctl)?;
 
-    let body = read_csv(&out.join("bodies").join("wedge.csv"))?;
-    let t_sim = body.column("time_s").ok_or("wedge.csv: no time_s column")?;
-    let vy = body
+    let record = read_csv(&out.join("bodies").join("wedge.csv"))?;
+    let t_sim = record
+        .column("time_s")
+        .ok_or("wedge.csv: no time_s column")?;
+    let vy = record
         .column("v_y_m_per_s")
         .ok_or("wedge.csv: no v_y_m_per_s column")?;
-    let delay = dp / V0;
+    let delay = dp / v0;
     let t_ms: Vec<f64> = t_sim.iter().map(|t| (t - delay) * 1e3).collect();
     let down: Vec<f64> = vy.iter().map(|v| -v).collect();
     let exp = Series::parse(
@@ -84,7 +103,7 @@ pub fn validate(
         bem.column("v_down_m_s").ok_or("no v_down_m_s column")?,
     );
     let bem_error = mean_abs_rel_error(bt, bv, rt, rv, f64::INFINITY, 0.0);
-    let passed = error <= TOLERANCE && report.escaped_particles == 0;
+    let passed = error <= tolerance && report.escaped_particles == 0;
 
     let sim: Vec<(f64, f64)> = t_ms.iter().copied().zip(down.iter().copied()).collect();
     let exp_pts = exp
@@ -97,8 +116,12 @@ pub fn validate(
         ("Yettou et al. 2006, experiment", &exp_pts),
         ("Zhao & Faltinsen 1993, BEM", &bem_pts),
     ];
+    let mass = match body(&scene, "wedge")?.mass {
+        BodyMass::Mass(m) => format!("{m} kg/m, "),
+        BodyMass::Density(rho) => format!("{rho} kg/m³, "),
+    };
     let title = format!(
-        "Wedge entry (25°, 94 kg/m, 5.05 m/s): velocity error {:.1} % at dp = {dp} m",
+        "Wedge entry ({mass}{v0} m/s): velocity error {:.1} % at dp = {dp} m",
         error * 100.0
     );
     surge_chart(
@@ -115,7 +138,7 @@ pub fn validate(
         "metric": "mean absolute relative error of the wedge's downward velocity over the Yettou et al. (2006) points",
         "error": error,
         "bem_error": bem_error,
-        "tolerance": TOLERANCE,
+        "tolerance": tolerance,
         "passed": passed,
         "dp_m": dp,
     });
@@ -129,9 +152,26 @@ pub fn validate(
     println!(
         "  velocity error {:.2} % (target {:.0} %; the BEM curve: {})",
         error * 100.0,
-        TOLERANCE * 100.0,
+        tolerance * 100.0,
         bem_error.map_or("n/a".into(), |e| format!("{:.2} %", e * 100.0)),
     );
     print_verdict(out, &report, passed);
     Ok(passed)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_scene_gives_the_readme_set_up() {
+        assert_eq!(spec().unwrap().targets().unwrap().tolerance, 0.05);
+        // The wedge enters at 5.05 m/s the still water 1.1 m deep.
+        let s = seawall_case::parse_str(CASE, FILE, &[])
+            .unwrap()
+            .build::<2>()
+            .unwrap();
+        assert_eq!(body(&s, "wedge").unwrap().velocity, [0.0, -5.05]);
+        assert_eq!(still_water_level(&s).unwrap(), 1.1);
+    }
 }

@@ -104,6 +104,7 @@ mod tests {
         let ctx = Ctx {
             out: dir.path().to_path_buf(),
             quick: true,
+            quick_sets: crate::stability::quick_sets().unwrap(),
             overrides: Vec::new(),
             interrupt: Interrupt::new(),
         };

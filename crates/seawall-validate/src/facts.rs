@@ -1,0 +1,117 @@
+//! What the analyses read from the scene a case builds: the tank, the still-water level,
+//! the bodies and the gauges, so that an edited case file changes the analysis with it
+//! (or stops it with an error) instead of leaving it comparing the old set-up.
+
+use seawall_boundary::{BodyMass, BodyShape, BodySpec, WallSpec};
+use seawall_case::{Gauge, GaugeKind, Scene};
+
+/// The lower and upper corners of the scene's tank, its first `tank` wall.
+pub fn tank<const D: usize>(scene: &Scene<D>) -> Result<(&[f64], &[f64]), String> {
+    scene
+        .walls
+        .iter()
+        .find_map(|w| match w {
+            WallSpec::Tank { min, max, .. } => Some((min.as_slice(), max.as_slice())),
+            _ => None,
+        })
+        .ok_or_else(|| format!("{}: the case has no tank", scene.name))
+}
+
+/// The still-water level \[m\]: the tank's floor plus the case's `fluid.depth`, which must
+/// be the fill's (its top within a spacing of the level). Of a scene before its run, which
+/// takes the particles out of it.
+pub fn still_water_level<const D: usize>(scene: &Scene<D>) -> Result<f64, String> {
+    let floor = tank(scene)?.0[D - 1];
+    let level = floor + scene.depth;
+    let top = scene
+        .positions
+        .iter()
+        .map(|p| p[D - 1])
+        .fold(f64::NEG_INFINITY, f64::max)
+        + 0.5 * scene.params.dp;
+    if (top - level).abs() > scene.params.dp {
+        return Err(format!(
+            "{}: the still water's top is at {top} m but fluid.depth puts the level at {level} \
+             m: give fluid.depth as the still-water depth",
+            scene.name
+        ));
+    }
+    Ok(level)
+}
+
+/// The body called `name`.
+pub fn body<'a, const D: usize>(scene: &'a Scene<D>, name: &str) -> Result<&'a BodySpec, String> {
+    scene
+        .bodies
+        .iter()
+        .find(|b| b.name == name)
+        .ok_or_else(|| format!("{}: no body `{name}`", scene.name))
+}
+
+/// The size \[m\] of a box body along each axis.
+pub fn box_size(body: &BodySpec) -> Result<Vec<f64>, String> {
+    match &body.shape {
+        BodyShape::Cuboid { half_extents } => Ok(half_extents.iter().map(|h| 2.0 * h).collect()),
+        _ => Err(format!("body `{}`: not a box", body.name)),
+    }
+}
+
+/// The density \[kg/m^3\] of a box body.
+pub fn box_density(body: &BodySpec) -> Result<f64, String> {
+    match body.mass {
+        BodyMass::Density(rho) => Ok(rho),
+        BodyMass::Mass(m) => Ok(m / box_size(body)?.iter().product::<f64>()),
+    }
+}
+
+/// The gauge called `name`.
+pub fn gauge<'a, const D: usize>(scene: &'a Scene<D>, name: &str) -> Result<&'a Gauge<D>, String> {
+    scene
+        .gauges
+        .iter()
+        .find(|g| g.name == name)
+        .ok_or_else(|| format!("{}: no gauge `{name}`", scene.name))
+}
+
+/// Where the gauge called `name` reads: the point of its vertical line (the last
+/// coordinate 0) for an elevation gauge, the point or panel centre for a pressure gauge.
+pub fn gauge_point<const D: usize>(scene: &Scene<D>, name: &str) -> Result<[f64; D], String> {
+    match &gauge(scene, name)?.kind {
+        GaugeKind::Elevation { column, .. } => Ok(*column),
+        GaugeKind::Pressure { point, .. } => Ok(*point),
+        GaugeKind::Panel { centre, .. } => Ok(*centre),
+        _ => Err(format!(
+            "{}: gauge `{name}` reads no point (not an elevation, pressure or panel gauge)",
+            scene.name
+        )),
+    }
+}
+
+/// The names of the gauges that `is` picks, in the case's order.
+pub fn gauges_where<const D: usize>(
+    scene: &Scene<D>,
+    is: impl Fn(&GaugeKind<D>) -> bool,
+) -> Vec<&str> {
+    scene
+        .gauges
+        .iter()
+        .filter(|g| is(&g.kind))
+        .map(|g| g.name.as_str())
+        .collect()
+}
+
+/// The name of the only gauge that `is` picks (`what` names that kind in the error).
+pub fn only_gauge<'a, const D: usize>(
+    scene: &'a Scene<D>,
+    what: &str,
+    is: impl Fn(&GaugeKind<D>) -> bool,
+) -> Result<&'a str, String> {
+    match gauges_where(scene, is)[..] {
+        [name] => Ok(name),
+        ref found => Err(format!(
+            "{}: expected one {what} gauge, found {}",
+            scene.name,
+            found.len()
+        )),
+    }
+}

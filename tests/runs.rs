@@ -389,7 +389,7 @@ fn fluid_outside_the_tank_is_refused_before_the_run() {
         .unwrap_err()
         .to_string();
     assert!(
-        err.contains(":77:5: fluid_regions[0]: 200 of its 1400 particles lie outside the tank"),
+        err.contains(":78:5: fluid_regions[0]: 200 of its 1400 particles lie outside the tank"),
         "{err}"
     );
     // So does the run, for a scene moved after it was built.

@@ -94,7 +94,7 @@ fn a_tiny_dp_with_a_run_up_gauge_is_refused_before_its_samples_are_allocated() {
     // (1e-300) while sampling the beach every dp / 4.
     for dp in ["1e-9", "1e-300"] {
         let set = format!("resolution.dp={dp}");
-        let e = error_of("validation/solitary_runup/solitary_runup.yaml", &[&set]);
+        let e = error_of("validation/solitary_runup/case.yaml", &[&set]);
         assert!(e.starts_with(&format!("--set {set}: {TOO_MANY}")), "{e}");
     }
 }
@@ -156,7 +156,7 @@ fn fluid_regions_outside_the_tank_are_refused_at_the_region() {
     assert_eq!(
         e,
         format!(
-            "{file}:77:5: fluid_regions[0]: 200 of its 1400 particles lie outside the tank \
+            "{file}:78:5: fluid_regions[0]: 200 of its 1400 particles lie outside the tank \
              walls[0] ([0, 0] to [0.3429, 0.1715], open top), from [0.3457575, 0.0028575] to \
              [0.39719249999999995, 0.11144249999999999]: move the region inside the walls"
         )

@@ -7,7 +7,7 @@ use std::process::Command;
 fn check_prints_the_scene_for_people() {
     let case = concat!(
         env!("CARGO_MANIFEST_DIR"),
-        "/../../validation/solitary_runup/solitary_runup.yaml"
+        "/../../validation/solitary_runup/case.yaml"
     );
     let o = Command::new(env!("CARGO_BIN_EXE_seawall"))
         .args(["check", case, "--no-costs"])

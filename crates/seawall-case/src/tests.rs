@@ -267,6 +267,27 @@ fn c0_given_and_zero_gravity() {
 }
 
 #[test]
+fn a_null_override_removes_a_list_entry() {
+    let two = ov(&["fluid_regions[1]={shape: rectangle, min: [0.5, 0.0], max: [0.7, 0.1]}"]);
+    let with = parse_str(MINI, "t.yaml", &two).unwrap();
+    assert_eq!(with.spec().fluid_regions.len(), 2);
+    let mut removed = two.clone();
+    removed.push("fluid_regions[1]=null".into());
+    let case = parse_str(MINI, "t.yaml", &removed).unwrap();
+    assert_eq!(
+        case.spec().fluid_regions,
+        parse_str(MINI, "t.yaml", &[]).unwrap().spec().fluid_regions
+    );
+    let e = parse_str(MINI, "t.yaml", &ov(&["fluid_regions[3]=null"]))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("fluid_regions[3]") && e.contains("out of range: the list has 1 entries"),
+        "{e}"
+    );
+}
+
+#[test]
 fn overrides_apply_before_validation() {
     let o = ov(&[
         "resolution.dp=0.02",

@@ -352,7 +352,8 @@ fn parse_path(path: &str) -> Result<Vec<Seg>, String> {
 ///
 /// A key that does not exist is added (so that a default can be overridden); if it is not a
 /// field of the schema, deserialization reports it as an unknown field at the override.
-/// A list index may name an existing element or the next one (to append).
+/// A list index may name an existing element or the next one (to append). A `null` value
+/// at a list index removes that entry (`fluid_regions[1]=null`).
 pub(crate) fn apply_override(root: &mut Node, text: &str, file: &str) -> Result<(), CaseError> {
     let at = ErrorLocation::Override(text.to_owned());
     let err = |field: String, msg: String| CaseError::new(file, at.clone(), field, msg);
@@ -393,6 +394,21 @@ pub(crate) fn apply_override(root: &mut Node, text: &str, file: &str) -> Result<
             };
         }
         let parent = render(&segs[..i]);
+        if let (true, Seg::Index(index), Value::Seq(items), Value::Null) =
+            (last, seg, &mut cur.value, &value.value)
+        {
+            if *index >= items.len() {
+                return Err(err(
+                    here,
+                    format!(
+                        "index {index} is out of range: the list has {} entries to remove from",
+                        items.len()
+                    ),
+                ));
+            }
+            items.remove(*index);
+            return Ok(());
+        }
         let slot: &mut Node = match (seg, &mut cur.value) {
             (Seg::Key(name), Value::Map(entries)) => {
                 let pos = match entries.iter().position(|(k, _)| &k.name == name) {

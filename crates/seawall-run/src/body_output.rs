@@ -4,6 +4,7 @@
 use std::io;
 use std::path::{Path, PathBuf};
 
+use crate::WriterError;
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 use seawall_boundary::{Body, BodyDim, Boundary, Dim};
 use seawall_vtk::{PvdCollection, Surface, write_vtp};
@@ -205,16 +206,15 @@ where
 pub fn restore<const D: usize>(
     boundary: &mut Boundary<D>,
     saved: &[SavedBody],
-) -> Result<(), String>
+) -> Result<(), WriterError>
 where
     Dim<D>: BodyDim<D>,
 {
     if saved.len() != boundary.bodies.len() {
-        return Err(format!(
-            "the checkpoint has {} bodies, the case {}",
-            saved.len(),
-            boundary.bodies.len()
-        ));
+        return Err(WriterError::Bodies {
+            saved: saved.len(),
+            case: boundary.bodies.len(),
+        });
     }
     for (b, s) in boundary.bodies.iter_mut().zip(saved) {
         let r = &mut b.rigid;

@@ -33,6 +33,7 @@ use seawall_fluid::diagnostics::{
 use seawall_fluid::{Simulation, Vector};
 use serde_json::{Map, Value, json};
 
+use crate::WriterError;
 use crate::csv_log::{CsvLog, SavedLog};
 
 /// The file name of the diagnostics in the run directory.
@@ -165,7 +166,7 @@ pub fn circulation<const D: usize>(x: &[Vector<D>], v: &[Vector<D>], loop_: &[us
 
 /// The particles (their ids: their indices in the scene) within `dp / 2` of each loop's
 /// circle, in order of angle about its centre; an error names a loop with fewer than three.
-fn loop_particles<const D: usize>(scene: &Scene<D>) -> Result<Vec<Vec<u32>>, String> {
+fn loop_particles<const D: usize>(scene: &Scene<D>) -> Result<Vec<Vec<u32>>, WriterError> {
     let dp = scene.params.dp;
     let mut out = Vec::new();
     for (k, (c, r)) in scene.circulation_loops.iter().enumerate() {
@@ -179,11 +180,10 @@ fn loop_particles<const D: usize>(scene: &Scene<D>) -> Result<Vec<Vec<u32>>, Str
             })
             .collect();
         if on.len() < 3 {
-            return Err(format!(
-                "diagnostics.circulation[{k}]: {} fluid particles lie within dp/2 of the \
-                 circle, expected at least 3 (a circle inside the fluid, of radius > dp)",
-                on.len()
-            ));
+            return Err(WriterError::Circulation {
+                index: k,
+                found: on.len(),
+            });
         }
         on.sort_by(|a, b| a.0.total_cmp(&b.0));
         out.push(on.into_iter().map(|(_, i)| i).collect());
@@ -255,18 +255,17 @@ impl DiagnosticsWriter {
         scene: &Scene<D>,
         boundary: &Boundary<D>,
         saved: Option<SavedDiagnostics>,
-    ) -> Result<Self, String>
+    ) -> Result<Self, WriterError>
     where
         Dim<D>: BodyDim<D>,
     {
         let path = dir.join(FILE);
         let interval = scene.diagnostics_interval;
         if let Some(s) = saved.as_ref().filter(|s| s.interval != interval) {
-            return Err(format!(
-                "the checkpoint's diagnostics interval differs from the case's: {} s \
-                 against {interval} s",
-                s.interval
-            ));
+            return Err(WriterError::DiagnosticsInterval {
+                saved: s.interval,
+                case: interval,
+            });
         }
         let bodies = free_bodies(boundary).next().is_some();
         let loops = loop_particles(scene)?;
@@ -274,10 +273,10 @@ impl DiagnosticsWriter {
         let header = columns.join(",");
         // A new run in an old run directory: the old diagnostics are not this run's.
         let log = match &saved {
-            None => CsvLog::create(path, &header),
-            Some(s) => CsvLog::resume(path, &header, &s.log),
+            None => CsvLog::create(path.clone(), &header),
+            Some(s) => CsvLog::resume(path.clone(), &header, &s.log),
         }
-        .map_err(|e| e.to_string())?;
+        .map_err(WriterError::io(&path))?;
         let saved = saved.unwrap_or_default();
         Ok(Self {
             interval,

@@ -12,6 +12,9 @@ pub enum RunError {
     /// The scene could not be set up (fluid outside a tank, say).
     #[error("{0}")]
     Setup(String),
+    /// The run's writers or bodies could not be set up for the case.
+    #[error("{0}")]
+    Writers(#[from] WriterError),
     /// A wall, body or wave maker could not be built from its spec.
     #[error("{0}")]
     Boundary(#[from] seawall_boundary::SpecError),
@@ -63,5 +66,67 @@ impl RunError {
     /// Whether the run stopped because it was asked to (Ctrl-C, SIGTERM).
     pub fn is_interrupt(&self) -> bool {
         matches!(self, RunError::Interrupted { .. })
+    }
+}
+
+/// Why the run's gauges, diagnostics or bodies could not be set up: a checkpoint's state that
+/// is not the case's, a circulation loop without particles, or a file that could not be
+/// written.
+#[derive(Debug, thiserror::Error)]
+pub enum WriterError {
+    /// The checkpoint's gauges are not the case's.
+    #[error("the checkpoint's gauges differ from the case's: {saved:?} against {case:?}")]
+    Gauges {
+        /// The checkpoint's gauges.
+        saved: Vec<String>,
+        /// The case's.
+        case: Vec<String>,
+    },
+    /// The checkpoint's diagnostics were sampled at another interval \[s\].
+    #[error(
+        "the checkpoint's diagnostics interval differs from the case's: {saved} s against {case} s"
+    )]
+    DiagnosticsInterval {
+        /// The checkpoint's.
+        saved: f64,
+        /// The case's.
+        case: f64,
+    },
+    /// The checkpoint has another number of bodies.
+    #[error("the checkpoint has {saved} bodies, the case {case}")]
+    Bodies {
+        /// The checkpoint's.
+        saved: usize,
+        /// The case's.
+        case: usize,
+    },
+    /// A circulation loop passes through fewer than three fluid particles.
+    #[error(
+        "diagnostics.circulation[{index}]: {found} fluid particles lie within dp/2 of the \
+         circle, expected at least 3 (a circle inside the fluid, of radius > dp)"
+    )]
+    Circulation {
+        /// The loop's index.
+        index: usize,
+        /// The particles on it.
+        found: usize,
+    },
+    /// A file or directory could not be read or written.
+    #[error("{}: {source}", path.display())]
+    Io {
+        /// The file or directory.
+        path: std::path::PathBuf,
+        /// Why.
+        source: std::io::Error,
+    },
+}
+
+impl WriterError {
+    /// The error of an I/O failure at `path`, for `map_err`.
+    pub fn io(path: &std::path::Path) -> impl FnOnce(std::io::Error) -> Self + '_ {
+        move |source| WriterError::Io {
+            path: path.to_owned(),
+            source,
+        }
     }
 }

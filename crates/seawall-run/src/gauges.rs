@@ -16,6 +16,7 @@ use seawall_case::{Gauge, GaugeKind, Scene};
 use seawall_fluid::probes::{Snapshot, panel_points};
 use seawall_fluid::{Simulation, Vector};
 
+use crate::WriterError;
 use crate::csv_log::{CsvLog, SavedLog};
 
 /// The surge front of a dam break: the largest `x` of the fluid particles within `2h` (the
@@ -110,7 +111,7 @@ impl<const D: usize> GaugeWriter<D> {
         dir: &Path,
         scene: &Scene<D>,
         saved: Option<Vec<SavedGauge>>,
-    ) -> Result<Self, String> {
+    ) -> Result<Self, WriterError> {
         let fresh: Vec<SavedGauge> = scene.gauges.iter().map(SavedGauge::new).collect();
         let fresh_run = saved.is_none();
         let saved = match saved {
@@ -120,11 +121,10 @@ impl<const D: usize> GaugeWriter<D> {
                     s.iter().map(|g| g.spec.clone()).collect()
                 };
                 if names(&saved) != names(&fresh) {
-                    return Err(format!(
-                        "the checkpoint's gauges differ from the case's: {:?} against {:?}",
-                        names(&saved),
-                        names(&fresh)
-                    ));
+                    return Err(WriterError::Gauges {
+                        saved: names(&saved),
+                        case: names(&fresh),
+                    });
                 }
                 saved
             }
@@ -132,16 +132,16 @@ impl<const D: usize> GaugeWriter<D> {
         let dir = dir.join("gauges");
         if fresh_run && dir.is_dir() {
             // A new run in an old run directory: the old gauges' files are not this run's.
-            let stale = std::fs::read_dir(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+            let stale = std::fs::read_dir(&dir).map_err(WriterError::io(&dir))?;
             for entry in stale {
-                let p = entry.map_err(|e| format!("{}: {e}", dir.display()))?.path();
+                let p = entry.map_err(WriterError::io(&dir))?.path();
                 if matches!(p.extension().and_then(|e| e.to_str()), Some("csv" | "tmp")) {
-                    std::fs::remove_file(&p).map_err(|e| format!("{}: {e}", p.display()))?;
+                    std::fs::remove_file(&p).map_err(WriterError::io(&p))?;
                 }
             }
         }
         if !scene.gauges.is_empty() {
-            std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+            std::fs::create_dir_all(&dir).map_err(WriterError::io(&dir))?;
         }
         let logs = scene
             .gauges
@@ -150,14 +150,14 @@ impl<const D: usize> GaugeWriter<D> {
             .map(|(g, s)| {
                 let path = dir.join(format!("{}.csv", g.name));
                 let header = header(&g.kind);
-                if fresh_run {
-                    CsvLog::create(path, header)
+                let log = if fresh_run {
+                    CsvLog::create(path.clone(), header)
                 } else {
-                    CsvLog::resume(path, header, &s.log)
-                }
+                    CsvLog::resume(path.clone(), header, &s.log)
+                };
+                log.map_err(WriterError::io(&path))
             })
-            .collect::<std::io::Result<Vec<_>>>()
-            .map_err(|e| e.to_string())?;
+            .collect::<Result<Vec<_>, _>>()?;
         let panels = scene
             .gauges
             .iter()

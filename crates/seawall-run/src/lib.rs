@@ -34,7 +34,7 @@ pub mod records;
 pub mod relaxation;
 pub mod run;
 
-pub use error::RunError;
+pub use error::{RunError, WriterError};
 pub use interrupt::Interrupt;
 pub use run::{RunOptions, RunReport, run_scene};
 

@@ -319,9 +319,8 @@ where
     sim.domain = Some(domain_of(scene, &boundary.walls));
     let frames = FrameWriter::new(&opts.out, &scene.output_fields)?;
     let bodies = BodyWriter::new(&opts.out, &body_names(&boundary), Vec::new(), Vec::new())?;
-    let gauges = GaugeWriter::new(&opts.out, scene, None).map_err(RunError::Setup)?;
-    let diagnostics =
-        DiagnosticsWriter::new(&opts.out, scene, &boundary, None).map_err(RunError::Setup)?;
+    let gauges = GaugeWriter::new(&opts.out, scene, None)?;
+    let diagnostics = DiagnosticsWriter::new(&opts.out, scene, &boundary, None)?;
     let mut prog = Progress {
         next_frame: scene.output_interval,
         ..Progress::default()
@@ -373,7 +372,7 @@ where
             drop(boundary);
             let mut gated = gated_boundary_of(scene, &r)?;
             if prog.relaxing {
-                restore(&mut gated, &prog.bodies).map_err(RunError::Setup)?;
+                restore(&mut gated, &prog.bodies)?;
             }
             // The particles live in `sim` now (the relaxation still needs their velocities).
             scene.positions = Vec::new();

@@ -1,6 +1,8 @@
 # What `seawall validate` needs to know of this validation beyond its case file.
 title: Floating box, draft and heave decay (Archimedes)
+code: floating_box_2d   # the analysis in Rust (crates/seawall-validate/src/floating_box.rs)
 metric: "|draft error| (error)"
+error_keys: [error]
 target_key: tolerance
 targets:
   tolerance: 0.02         # relative error of the mean draft over the last two periods

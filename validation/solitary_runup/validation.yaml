@@ -1,6 +1,8 @@
 # What `seawall validate` needs to know of this validation beyond its case file.
 title: Solitary-wave run-up on a 1:19.85 beach (Synolakis 1987)
+code: solitary_runup   # the analysis in Rust (crates/seawall-validate/src/solitary_runup.rs)
 metric: largest |run-up error| of the two waves (runs[].relative_error)
+error_keys: ["runs.*.relative_error"]
 targets:
   tolerance_law: 0.05     # the non-breaking wave's run-up against the run-up law
   tolerance_lab: 0.10     # the breaking wave's against the lab's measured run-ups

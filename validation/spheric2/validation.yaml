@@ -1,6 +1,8 @@
 # What `seawall validate` needs to know of this validation beyond its case file.
 title: SPHERIC Test 2, dam break on a box (Kleefsman et al. 2005)
+code: spheric2   # the analysis in Rust (crates/seawall-validate/src/spheric2.rs)
 metric: largest height-gauge error H1-H4 (mean_abs_error_over_column_height)
+error_keys: [gauges.H1.mean_abs_error_over_column_height, gauges.H2.mean_abs_error_over_column_height, gauges.H3.mean_abs_error_over_column_height, gauges.H4.mean_abs_error_over_column_height]
 target_key: tolerance_height
 targets:
   tolerance_height: 0.05      # mean absolute height error over the column height, per gauge

@@ -1,5 +1,6 @@
 # What `seawall validate` needs to know of this study beyond its case files.
 title: Stability map, every method pushed to where it breaks
+code: stability   # the analysis in Rust (crates/seawall-validate/src/stability.rs)
 quick:
   # Each case at half its resolution: a/dp = 10, H/dp = 10, 10 particles across the block.
   cases:

@@ -94,13 +94,12 @@ enum Command {
         #[arg(long, default_value_t = 1.3)]
         h_factor: f64,
     },
-    /// Run a validation case and compare with experiment (`dam_break_2d`, `wedge_entry_2d`,
-    /// `floating_box_2d`, `box_drop_2d`, `box_drop_3d`, `box_impact_3d`, `lobovsky_2d`,
-    /// `solitary_runup`, `spheric2`), push every method to where it breaks (`stability`),
-    /// run them all and write one report (`all`: `report.md`, `report.html`), or print the
-    /// README's status table of the committed results (`status`).
+    /// Run a validation, a folder of `validation/` (such as `dam_break_2d`), and compare with
+    /// experiment, or push every method to where it breaks (`stability`); run them all and
+    /// write one report (`all`: `report.md`, `report.html`), or print the README's status
+    /// table of the committed results, one row per validation (`status`).
     Validate {
-        /// The validation case, `stability`, `all` or `status`.
+        /// The validation (its folder's name), `all` or `status`.
         name: String,
         /// Output directory [default: runs/validate/<name>; with `all`, each validation in
         /// a directory of its own under it].

@@ -1,5 +1,6 @@
 //! `seawall run` and its run directory: a restart continues with the case and the `--set`
-//! overrides the run was started with, and a new run does not silently overwrite an old one.
+//! overrides the run was started with, and a new run does not silently overwrite an old one;
+//! a validation whose run stops early still reports its record up to the stop.
 
 use std::path::Path;
 use std::process::{Command, Output};
@@ -74,4 +75,29 @@ fn a_new_run_into_a_run_directory_is_refused_unless_asked() {
     let mut again = args.to_vec();
     again.push("--overwrite");
     assert!(seawall(&again).status.success());
+}
+
+/// A validation whose run stops early is compared up to the stop: it exits with 2, says where
+/// it stopped, and writes its metrics with the run's error and summary.
+#[test]
+fn a_validation_that_stops_early_reports_its_record_up_to_the_stop() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().to_str().unwrap();
+    // The dam break from rest without its settling, with a density band its first steps leave.
+    let sets = ["limits.density_band=1.03", "relaxation=null"];
+    let mut args = vec!["validate", "dam_break_2d", "--quick", "--out", out];
+    for s in &sets {
+        args.extend(["--set", s]);
+    }
+    let r = seawall(&args);
+    let stdout = String::from_utf8_lossy(&r.stdout);
+    assert_eq!(r.status.code(), Some(2), "{stdout}");
+    assert!(stdout.contains("the run stopped at t = "), "{stdout}");
+    let metrics: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("metrics.json")).unwrap())
+            .unwrap();
+    assert_eq!(metrics["passed"], false);
+    assert_eq!(metrics["summary"]["status"], "diverged");
+    let error = metrics["run_error"].as_str().unwrap();
+    assert!(error.contains("outside the band"), "{error}");
 }

@@ -226,7 +226,7 @@ fn an_interrupted_validation_exits_130_and_resumes_to_the_same_record() {
     // The Lobovsky dam break's pressure probes (6 920 steps), the surge front of the
     // Martin & Moyce dam break, read from its front gauge, and the solitary wave's run-up
     // and free-surface profiles, sampled into its run directory (15 000 steps).
-    interrupted_and_resumed("lobovsky_2d", "", "1000", &["/steps", "/sensors"]);
+    interrupted_and_resumed("lobovsky_2d", "", "1000", &["/steps", "/figures"]);
     interrupted_and_resumed(
         "dam_break_2d",
         "",

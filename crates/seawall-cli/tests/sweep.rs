@@ -95,7 +95,7 @@ fn bad_sweeps_stop_before_any_run_with_exit_status_2() {
         (vec!["dam_break_2d", "--vary", "kernel="], "an empty value"),
         (
             vec!["no_such_case", "--vary", "kernel=gaussian"],
-            "neither a validation case (dam_break_2d,",
+            "neither a validation case (box_drop_2d, box_drop_3d,",
         ),
         (
             vec!["dam_break_2d", "--vary", "kernel=gaussian,no_such_kernel"],

@@ -227,6 +227,7 @@ where
         "volume_bound_m": bound,
         "crest_celerity_m_per_s": celerity,
         "solitary_celerity_m_per_s": solitary,
+        "celerity_error": celerity / solitary - 1.0,
         "passed": passed,
         "dp_m": dp,
     });

@@ -8,7 +8,7 @@ use std::time::Instant;
 use serde_json::Value;
 
 use crate::error::{ValidateError, io};
-use crate::registry::{self, primary_error};
+use crate::registry;
 use crate::runner::Control;
 use crate::spec::{Expect, Quick, Spec};
 
@@ -172,7 +172,7 @@ fn row(
     let target = spec.target_key.as_deref().and_then(|k| metrics[k].as_f64());
     Row {
         name: name.to_owned(),
-        error: primary_error(name, &metrics),
+        error: spec.primary_error(&metrics),
         target,
         passed,
         verdict,
@@ -366,10 +366,14 @@ mod tests {
     fn spec(expect: Expect) -> Spec {
         Spec {
             title: "a tank".into(),
+            code: None,
             metric: Some("|error| (error)".into()),
+            error_keys: vec!["error".into()],
             target_key: Some("tolerance".into()),
             targets: None,
             analysis: None,
+            comparisons: Vec::new(),
+            resolution: None,
             quick: Quick {
                 set: Vec::new(),
                 cases: Default::default(),

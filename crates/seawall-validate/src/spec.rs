@@ -8,6 +8,9 @@ use std::collections::BTreeMap;
 use serde::Deserialize;
 use serde::de::{DeserializeOwned, IgnoredAny};
 
+use serde_json::Value;
+
+use crate::compare::{Comparison, Resolution};
 use crate::error::{ValidateError, malformed};
 
 /// A validation's spec, with its own `targets:` and `analysis:` sections as `T` and `A`
@@ -18,10 +21,18 @@ use crate::error::{ValidateError, malformed};
 pub struct Spec<T = IgnoredAny, A = IgnoredAny> {
     /// One line: the experiment and what is compared.
     pub title: String,
+    /// The Rust analysis of a validation that its `comparisons` do not cover, by name (see
+    /// `registry::ANALYSES`); without it the comparisons are the analysis.
+    #[serde(default)]
+    pub code: Option<String>,
     /// The primary error: what the sweep's error column and the report show (none for the
     /// stability study).
     #[serde(default)]
     pub metric: Option<String>,
+    /// The keys of `metrics.json` whose largest absolute value is the primary error: dotted
+    /// paths, a `*` running over a list (`runs.*.relative_error`).
+    #[serde(default)]
+    pub error_keys: Vec<String>,
     /// The key of `metrics.json` holding the primary error's target, where it has one.
     #[serde(default)]
     pub target_key: Option<String>,
@@ -29,6 +40,12 @@ pub struct Spec<T = IgnoredAny, A = IgnoredAny> {
     pub targets: Option<T>,
     /// The analysis' own figures: windows, thresholds, estimates.
     pub analysis: Option<A>,
+    /// The gauges compared with reference records, and the figures judged or reported.
+    #[serde(default)]
+    pub comparisons: Vec<Comparison>,
+    /// How `metrics.json` and the charts state the run's resolution (by default `dp`).
+    #[serde(default)]
+    pub resolution: Option<Resolution>,
     /// What the quick (coarse) run changes and checks.
     pub quick: Quick,
     /// The committed results.
@@ -104,6 +121,39 @@ impl<T: DeserializeOwned, A: DeserializeOwned> Spec<T, A> {
         };
         quick.iter().chain(overrides).cloned().collect()
     }
+}
+
+impl<T, A> Spec<T, A> {
+    /// The primary error of a run's `metrics.json`: the largest absolute value of its
+    /// [`error_keys`](Spec::error_keys); `None` if it has none, or any is missing or not a
+    /// finite number.
+    pub fn primary_error(&self, metrics: &Value) -> Option<f64> {
+        let mut values = Vec::new();
+        for key in &self.error_keys {
+            let segments: Vec<&str> = key.split('.').collect();
+            collect(metrics, &segments, &mut values)?;
+        }
+        values
+            .into_iter()
+            .map(f64::abs)
+            .reduce(f64::max)
+            .filter(|e| e.is_finite())
+    }
+}
+
+/// The numbers at the path `segments` under `v` (a `*` runs over a list), added to `out`;
+/// `None` if one is missing.
+fn collect(v: &Value, segments: &[&str], out: &mut Vec<f64>) -> Option<()> {
+    match segments {
+        [] => out.push(v.as_f64()?),
+        ["*", rest @ ..] => {
+            for item in v.as_array()? {
+                collect(item, rest, out)?;
+            }
+        }
+        [key, rest @ ..] => collect(v.get(*key)?, rest, out)?,
+    }
+    Some(())
 }
 
 /// The `targets:` or `analysis:` section of a validation that has none: any key there is an

@@ -8,7 +8,7 @@ use std::path::Path;
 use serde_json::Value;
 
 use crate::error::{ValidateError, io, malformed};
-use crate::registry::{self, primary_error};
+use crate::registry;
 use crate::report::particles;
 use crate::spec::Spec;
 
@@ -30,7 +30,9 @@ pub fn table(repo: &Path) -> Result<String, ValidateError> {
         let text = std::fs::read_to_string(&path).map_err(io(&path))?;
         let m: Value = serde_json::from_str(&text)
             .map_err(|e| malformed(format!("{}: {e}", path.display())))?;
-        let error = primary_error(name, &m).map_or_else(|| "—".into(), |e| percent(e, 2));
+        let error = spec
+            .primary_error(&m)
+            .map_or_else(|| "—".into(), |e| percent(e, 2));
         let _ = writeln!(
             s,
             "| [`{name}`](validation/{name}/) | {} | [{error}]({file}) | {} | {} | {} | {} |",

@@ -15,7 +15,7 @@ use serde_json::Value;
 
 use crate::chart::log_log_chart;
 use crate::error::{ValidateError, io, malformed};
-use crate::registry::{Validation, primary_error, validation, validation_names};
+use crate::registry::{Folder, validation, validation_names};
 use seawall_run::Interrupt;
 use seawall_run::active_wait::WAIT_POLICY_VAR;
 
@@ -27,7 +27,7 @@ pub const DP_KEY: &str = "resolution.dp";
 /// (`seawall run`, without).
 pub enum Target {
     /// A `seawall validate` case.
-    Validation(&'static Validation),
+    Validation(&'static Folder),
     /// A case file.
     CaseFile(PathBuf),
 }
@@ -64,7 +64,10 @@ impl Target {
     /// sweep before its first run.
     fn check(&self, sets: &[String]) -> Result<(), ValidateError> {
         let parsed = match self {
-            Target::Validation(v) => seawall_case::parse_str(v.case, v.file, sets),
+            Target::Validation(v) => {
+                let (text, file) = v.case()?;
+                seawall_case::parse_str(text, file, sets)
+            }
             Target::CaseFile(p) => seawall_case::load(p, sets),
         };
         Ok(parsed.map(|_| ())?)
@@ -658,7 +661,7 @@ fn run_point(
         .or_else(|| summary.as_ref().map(Cost::of))
         .unwrap_or_default();
     let error = match (&opts.target, &metrics) {
-        (Target::Validation(v), Some(m)) if stable => primary_error(v.name, m),
+        (Target::Validation(v), Some(m)) if stable => v.spec()?.primary_error(m),
         _ => None,
     };
     Ok(Some(Row {
@@ -1052,40 +1055,43 @@ mod tests {
     }
 
     #[test]
-    fn the_primary_error_is_read_per_case_as_an_absolute_value() {
-        let m = json!({"error": 0.09, "error_shifted": 0.0275});
-        assert_eq!(primary_error("dam_break_2d", &m), Some(0.0275));
-        assert_eq!(primary_error("wedge_entry_2d", &m), Some(0.09));
-        assert_eq!(
-            primary_error("floating_box_2d", &json!({"error": -0.3})),
-            Some(0.3)
-        );
-        assert_eq!(
-            primary_error("lobovsky_2d", &json!({"plateau_error": -0.052})),
-            Some(0.052)
-        );
+    fn the_primary_error_is_the_largest_of_the_specs_error_keys() {
+        let spec = |keys: &str| -> crate::spec::Spec {
+            crate::spec::Spec::parse(
+                &format!(
+                    "title: t\nerror_keys: {keys}\nquick: {{expect: pass, checks: c}}\n\
+                     results: {{metrics: m.json}}\n"
+                ),
+                "spec",
+            )
+            .unwrap()
+        };
+        let m = json!({"error": 0.09, "error_shifted": -0.0275});
+        assert_eq!(spec("[error_shifted]").primary_error(&m), Some(0.0275));
+        assert_eq!(spec("[error, error_shifted]").primary_error(&m), Some(0.09));
         let runs = json!({"runs": [{"relative_error": 0.39}, {"relative_error": -0.45}]});
-        assert_eq!(primary_error("solitary_runup", &runs), Some(0.45));
-        let gauges = json!({"gauges": {
-            "H1": {"mean_abs_error_over_column_height": 0.02},
-            "H2": {"mean_abs_error_over_column_height": 0.07},
-            "H3": {"mean_abs_error_over_column_height": 0.01},
-            "H4": {"mean_abs_error_over_column_height": 0.03},
-            "P1": {"mean_abs_error_over_column_height": null}}});
-        assert_eq!(primary_error("spheric2", &gauges), Some(0.07));
-        // A gauge without an error (null) leaves the case without one.
+        let per_run = spec("[\"runs.*.relative_error\"]");
+        assert_eq!(per_run.primary_error(&runs), Some(0.45));
+        assert_eq!(per_run.primary_error(&json!({"runs": []})), None);
+        let gauges = json!({"gauges": {"H1": {"e": 0.02}, "H2": {"e": 0.07}}});
+        let both = spec("[gauges.H1.e, gauges.H2.e]");
+        assert_eq!(both.primary_error(&gauges), Some(0.07));
+        // A key without a value (null or missing) leaves the case without one.
         let mut partial = gauges.clone();
-        partial["gauges"]["H3"]["mean_abs_error_over_column_height"] = Value::Null;
-        assert_eq!(primary_error("spheric2", &partial), None);
-        assert_eq!(primary_error("box_drop_2d", &m), None);
-        let crest = json!({"crest_celerity_m_per_s": 2.2, "solitary_celerity_m_per_s": 2.0});
-        let e = primary_error("box_drop_2d", &crest).unwrap();
-        assert!((e - 0.1).abs() < 1e-12, "{e}");
-        assert_eq!(primary_error("dam_break_2d", &json!({})), None);
-        assert_eq!(primary_error("solitary_runup", &json!({"runs": []})), None);
-        // Every validation has an error metric.
-        for v in &crate::registry::VALIDATIONS {
-            assert!(v.spec().unwrap().metric.is_some(), "{}", v.name);
+        partial["gauges"]["H2"]["e"] = Value::Null;
+        assert_eq!(both.primary_error(&partial), None);
+        assert_eq!(spec("[error_shifted]").primary_error(&json!({})), None);
+        assert_eq!(spec("[]").primary_error(&m), None);
+        // Every validation but the stability study has an error metric and its keys.
+        for f in crate::registry::FOLDERS {
+            let spec = f.spec().unwrap();
+            if f.name != "stability" {
+                assert!(
+                    spec.metric.is_some() && !spec.error_keys.is_empty(),
+                    "{}",
+                    f.name
+                );
+            }
         }
     }
 
@@ -1225,7 +1231,7 @@ mod tests {
         ));
         let e = Target::parse("no_such_case").err().unwrap().to_string();
         assert!(
-            e.contains("neither a validation case (dam_break_2d,"),
+            e.contains("neither a validation case (box_drop_2d, box_drop_3d,"),
             "{e}"
         );
         let dir = tempfile::tempdir().unwrap();

@@ -1,7 +1,7 @@
 # What `seawall validate` needs to know of this validation beyond its case file.
 title: Box dropped into a tank, the wave it makes (2D)
 code: box_drop_2d   # the analysis in Rust (crates/seawall-validate/src/box_drop.rs)
-metric: "|crest speed between the gauges over sqrt(g (D + A)) - 1| (crest_celerity_m_per_s, solitary_celerity_m_per_s): no measurement exists, the solitary celerity is the analytic reference"
+metric: "|crest speed between the gauges over sqrt(g (D + A)) - 1| (celerity_error): no measurement exists, the solitary celerity is the analytic reference"
 error_keys: [celerity_error]
 quick:
   # The box's gap to the end wall follows the spacing (dp/2).

@@ -1,7 +1,7 @@
 # What `seawall validate` needs to know of this validation beyond its case file.
 title: Box dropped into a narrow tank, the wave it makes (3D)
 code: box_drop_3d   # the analysis in Rust (crates/seawall-validate/src/box_drop.rs)
-metric: "|crest speed between the gauges over sqrt(g (D + A)) - 1| (crest_celerity_m_per_s, solitary_celerity_m_per_s), as box_drop_2d"
+metric: "|crest speed between the gauges over sqrt(g (D + A)) - 1| (celerity_error), as box_drop_2d"
 error_keys: [celerity_error]
 quick:
   # The box's gaps to the end and side walls follow the spacing (dp/2).

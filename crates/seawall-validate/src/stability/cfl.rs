@@ -39,7 +39,8 @@ pub fn cfl(ctx: &Ctx) -> Result<Study, ValidateError> {
             })
         };
     let mut points = run_grid(ctx, "cfl", &grid, &mut measure)?;
-    // Inaccurate: the drift moved by more than DRIFT_TOLERANCE from the smallest CFL's.
+    // Inaccurate: the drift moved by more than DRIFT_TOLERANCE from the smallest CFL's, which
+    // is known only once the row has run: the point's line above said stable, so say it again.
     for row in 0..grid.rows.len() {
         let reference = points
             .iter()
@@ -51,6 +52,11 @@ pub fn cfl(ctx: &Ctx) -> Result<Study, ValidateError> {
                 && (d - r).abs() > DRIFT_TOLERANCE
             {
                 p.measured.class = Class::Inaccurate;
+                println!(
+                    "  cfl: {} / {}: inaccurate (its drift {d:.4e} is more than \
+                     {DRIFT_TOLERANCE} from the smallest CFL's, {r:.4e})",
+                    grid.rows[row].label, grid.cols[p.cell.1].label
+                );
             }
         }
     }

@@ -42,7 +42,7 @@ pub struct Comparison {
     /// The gauge's value in the references' units: an expression of `v` and the facts.
     #[serde(default = "plain_value")]
     pub value: String,
-    /// The reference records; the figures compare with the first.
+    /// The reference records, drawn on the chart; each figure compares with one of them.
     pub references: Vec<Reference>,
     /// The figures compared.
     pub figures: Vec<Figure>,
@@ -84,7 +84,8 @@ pub struct Reference {
     pub label: String,
 }
 
-/// A figure of a record compared with the same figure of the first reference.
+/// A figure of the record compared with the same figure of a reference (the first unless
+/// `against` names another).
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Figure {
@@ -442,7 +443,7 @@ fn record(
 }
 
 /// Run the validation `folder`, whose spec `spec` has `comparisons:`, into `out`; whether all
-/// its judged figures meet their tolerances and no particle left the fluid's domain.
+/// its judged figures meet their tolerances and no particle crossed a wall or entered a body.
 pub fn validate(
     folder: &Folder,
     spec: &Spec,
@@ -693,9 +694,9 @@ fn write_record(out: &Path, c: &Comparison, sim: &[(f64, f64)]) -> Result<(), Va
     seawall_vtk::write_atomic(&path, csv.as_bytes()).map_err(io(&path))
 }
 
-/// Checks the comparisons of `spec` (read from `file`) against the facts of the case, without
-/// a run: every expression parses and names known values, every reference file has its
-/// columns, every figure has what it needs.
+/// Checks the comparisons of `folder`'s spec `spec` against the `facts` of its case, without a
+/// run: every expression parses and names known values, every reference file has its columns,
+/// every figure has what it needs and names a reference there is.
 pub fn check(
     folder: &Folder,
     spec: &Spec,

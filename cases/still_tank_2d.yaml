@@ -2,7 +2,8 @@
 # 110 acoustic periods H/c0). Nothing moves in the exact solution: the pressure is hydrostatic,
 # p = rho0 g (eta - z), and the surface stays where it starts. It is the first check of a wall
 # model and an initial state (docs/method.md, "The wall models measured side by side"): the
-# floor panel and the side panel at H/4 read the wall pressure, `eta` the surface.
+# floor panel and the side panel at H/4 read the wall pressure, `mid_depth` the pressure at
+# half the depth, `eta` the surface.
 version: 1
 name: still_tank_2d
 description: "Still water, 0.5 m deep in a 1 m tank, 2.5 s, 2D"
@@ -57,9 +58,10 @@ walls:                      # open-topped, taller than the water
     max: [1.0, 0.7]
     open_top: true
 
-gauges:                     # floor and side pressure panels, a point above the floor, the surface
+gauges:                     # floor and side pressure panels, points above the floor and at mid-depth, the surface
   - { name: floor, type: panel, point: [0.5, 0.0], width: 0.2, normal: [0, 1], interval: 0.005 }
   - { name: floor_mid, type: pressure, point: [0.5, 0.005], interval: 0.005 }
+  - { name: mid_depth, type: pressure, point: [0.5, 0.25], interval: 0.005 }
   - { name: side, type: panel, point: [0.0, 0.125], width: 0.05, normal: [1, 0], interval: 0.005 }
   - { name: eta, type: elevation, x: 0.5, interval: 0.005 }
 

@@ -55,9 +55,10 @@ walls:                      # open-topped, taller than the water
     max: [0.3, 0.3, 0.25]
     open_top: true
 
-gauges:                     # floor and side pressure panels, a point above the floor, the surface
+gauges:                     # floor and side pressure panels, points above the floor and at mid-depth, the surface
   - { name: floor, type: panel, point: [0.15, 0.15, 0.0], width: 0.1, normal: [0, 0, 1], interval: 0.005 }
   - { name: floor_mid, type: pressure, point: [0.15, 0.15, 0.005], interval: 0.005 }
+  - { name: mid_depth, type: pressure, point: [0.15, 0.15, 0.075], interval: 0.005 }
   - { name: side, type: panel, point: [0.0, 0.15, 0.0375], width: 0.03, normal: [1, 0, 0], interval: 0.005 }
   - { name: eta, type: elevation, x: [0.15, 0.15], interval: 0.005 }
 

@@ -140,6 +140,15 @@ impl Figure {
         }
     }
 
+    /// The error of the record's figure `s` against the reference's `r`: relative, or the
+    /// difference.
+    fn error(&self, s: f64, r: f64) -> f64 {
+        match self.is_relative() {
+            true => (s - r) / r,
+            false => s - r,
+        }
+    }
+
     /// `e` as the report prints an error of this figure: relative ones in per cent, signed
     /// where the error has a sign.
     fn show(&self, e: f64) -> String {
@@ -378,26 +387,15 @@ fn outcome(
             let pick = |pts: &[(f64, f64)]| {
                 peak(pts, up_to).map(|(t, v)| if f.figure == Measure::Peak { v } else { t })
             };
-            let (s, r) = both(&pick);
-            let error = s.zip(r).map(|(s, r)| match f.is_relative() {
-                true => (s - r) / r,
-                false => s - r,
-            });
-            (Some((s, r)), error)
+            (Some(both(&pick)), None)
         }
         Measure::Mean => {
             let (a, b) = f.window.ok_or_else(|| needs("window"))?;
-            let (s, r) = both(&|pts| time_average(pts, a, b));
-            (Some((s, r)), s.zip(r).map(|(s, r)| (s - r) / r))
+            (Some(both(&|pts| time_average(pts, a, b))), None)
         }
         Measure::Arrival => {
             let threshold = f.threshold.ok_or_else(|| needs("threshold"))?;
-            let (s, r) = both(&|pts| first_crossing(pts, threshold));
-            let error = s.zip(r).map(|(s, r)| match f.is_relative() {
-                true => (s - r) / r,
-                false => s - r,
-            });
-            (Some((s, r)), error)
+            (Some(both(&|pts| first_crossing(pts, threshold))), None)
         }
         Measure::MeanAbsRelative => {
             let (st, sv): (Vec<f64>, Vec<f64>) = sim.iter().copied().unzip();
@@ -413,6 +411,11 @@ fn outcome(
             (None, mean_abs_rel_error(&st, &sv, &rt, &rv, up_to, 0.0))
         }
         Measure::MeanAbs => (None, mean_abs_error(sim, reference, up_to).map(|e| e.0)),
+    };
+    // A figure of each record: its error from the two.
+    let error = match values {
+        Some((s, r)) => s.zip(r).map(|(s, r)| f.error(s, r)),
+        None => error,
     };
     Ok(Outcome {
         values,

@@ -110,19 +110,3 @@ pub fn gauges_where<const D: usize>(
         .map(|g| g.name.as_str())
         .collect()
 }
-
-/// The name of the only gauge that `is` picks (`what` names that kind in the error).
-pub fn only_gauge<'a, const D: usize>(
-    scene: &'a Scene<D>,
-    what: &str,
-    is: impl Fn(&GaugeKind<D>) -> bool,
-) -> Result<&'a str, ValidateError> {
-    match gauges_where(scene, is)[..] {
-        [name] => Ok(name),
-        ref found => Err(cannot_analyse(format!(
-            "{}: expected one {what} gauge, found {}",
-            scene.name,
-            found.len()
-        ))),
-    }
-}

@@ -10,13 +10,6 @@
 //! at the same time, is allowed): [`first_crossing`], [`time_average`], [`peak`] and
 //! [`mean_abs_error`].
 
-/// Lower end of the time-shift scan for the dam-break metric (in units of T).
-pub const SHIFT_LO: f64 = 0.0;
-/// Upper end of the time-shift scan for the dam-break metric (in units of T).
-pub const SHIFT_HI: f64 = 0.3;
-/// Step of the time-shift scan for the dam-break metric (in units of T).
-pub const SHIFT_STEP: f64 = 0.005;
-
 /// Linear interpolation of `z(t)` at `x`; `t` must be sorted ascending.
 ///
 /// Returns `None` if `x` lies outside `[t[0], t[last]]` (no extrapolation),

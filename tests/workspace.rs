@@ -5,5 +5,6 @@
 mod case_files;
 mod diagnostics;
 mod gauges;
+mod hydrostatic;
 mod runs;
 mod tensile;

@@ -231,3 +231,53 @@ fn lowest_bed(bed: &Bed, lo: &[f64], hi: &[f64], dp: f64) -> Option<(f64, Vec<f6
         })
         .min_by(|a, b| a.0.total_cmp(&b.0))
 }
+
+/// The depth \[m\] of each particle of a fill on the lattice `(i + 1/2) dp` below the free
+/// surface of its fluid column, along `down` (the direction of gravity, taken as the
+/// lattice axis nearest it; zero gravity gives zeros): `(k + 1/2) dp` for a particle with
+/// `k` particles above it without a gap, so that the surface lies half a spacing above
+/// the top particle of the column. Computed from the particles themselves, so it holds
+/// for any shape and for several regions, each column its own surface (a column behind a
+/// gate its own top, still water over a sloping bed its still-water level).
+pub(crate) fn column_depths<const D: usize>(
+    positions: &[[f64; D]],
+    dp: f64,
+    down: &[f64; D],
+) -> Vec<f64> {
+    let Some(axis) = (0..D)
+        .filter(|&a| down[a] != 0.0)
+        .max_by(|&a, &b| down[a].abs().total_cmp(&down[b].abs()))
+    else {
+        return vec![0.0; positions.len()];
+    };
+    // Lattice index along gravity: 0 at the top of a column, growing downwards.
+    let sign: i64 = if down[axis] < 0.0 { -1 } else { 1 };
+    let index = |p: &[f64; D]| -> [i64; D] {
+        std::array::from_fn(|a| {
+            let i = (p[a] / dp - 0.5).round() as i64;
+            if a == axis { sign * i } else { i }
+        })
+    };
+    let keys: Vec<[i64; D]> = positions.iter().map(index).collect();
+    let mut order: Vec<usize> = (0..positions.len()).collect();
+    // Columns together, each from its top down.
+    order.sort_unstable_by(|&a, &b| {
+        let (ka, kb) = (&keys[a], &keys[b]);
+        (0..D)
+            .filter(|&d| d != axis)
+            .map(|d| ka[d].cmp(&kb[d]))
+            .find(|o| o.is_ne())
+            .unwrap_or_else(|| ka[axis].cmp(&kb[axis]))
+    });
+    let mut depths = vec![0.0; positions.len()];
+    let mut above = 0i64;
+    for (n, &i) in order.iter().enumerate() {
+        let continues = n > 0 && {
+            let (prev, key) = (&keys[order[n - 1]], &keys[i]);
+            (0..D).all(|d| d == axis || prev[d] == key[d]) && key[axis] == prev[axis] + 1
+        };
+        above = if continues { above + 1 } else { 0 };
+        depths[i] = (above as f64 + 0.5) * dp;
+    }
+    depths
+}

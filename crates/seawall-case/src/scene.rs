@@ -8,7 +8,7 @@ use seawall_fluid::FluidParams;
 use crate::defaults;
 use crate::display::num;
 use crate::error::CaseError;
-use crate::fill::fill;
+use crate::fill::{column_depths, fill};
 use crate::schema::OutputField;
 use crate::settings::{CheckpointPolicy, GaugeSetting, GaugeSettings, Settings, Sound};
 
@@ -123,6 +123,11 @@ pub struct Scene<const D: usize> {
     pub positions: Vec<[f64; D]>,
     /// Initial particle velocities \[m/s\], one per position.
     pub velocities: Vec<[f64; D]>,
+    /// The depth \[m\] of each position below the free surface of its fluid column, along
+    /// gravity (`crate::fill::column_depths`): the fluid starts at the hydrostatic pressure
+    /// of this depth. Of the fill, before bodies are carved out of it, so that the water
+    /// under a floating body carries its weight.
+    pub depths: Vec<f64>,
     /// Mass of every particle \[kg\]: `rho0 * dp^D`.
     pub mass: f64,
     /// Static walls.
@@ -186,6 +191,8 @@ pub(crate) fn build<const D: usize>(
     }
     let mut defaults_applied = s.defaults.clone();
     let (positions, velocities) = fill::<D>(&s.regions, &s.walls, s.fluid.dp, file, max_points)?;
+    let down: [f64; D] = std::array::from_fn(|a| s.fluid.gravity.get(a).copied().unwrap_or(0.0));
+    let depths = column_depths(&positions, s.fluid.dp, &down);
 
     let depth = match s.fluid.depth {
         Some(h) => h,
@@ -273,6 +280,7 @@ pub(crate) fn build<const D: usize>(
         mass: s.fluid.rho0 * s.fluid.dp.powi(D as i32),
         positions,
         velocities,
+        depths,
         walls: s.walls.clone(),
         bodies: s.bodies.clone(),
         boundary: BoundaryParams {

@@ -109,6 +109,13 @@ pub fn tait_density(p: f64, rho0: f64, c0: f64, gamma: f64) -> f64 {
     rho0 * (1.0 + gamma * p / (rho0 * c0 * c0)).powf(1.0 / gamma)
 }
 
+/// The density [kg/m^3] of fluid at rest `depth` below its free surface under gravity `g`
+/// [m/s^2]: the hydrostatic pressure `p = rho0 g depth` through the Tait EOS inverted,
+/// [Monaghan 2002, eq. 35]: `rho = rho0 (1 + p / B)^(1/gamma)`, `B = rho0 c0^2 / gamma`.
+pub fn hydrostatic_tait_density(depth: f64, g: f64, rho0: f64, c0: f64, gamma: f64) -> f64 {
+    tait_density(rho0 * g * depth, rho0, c0, gamma)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

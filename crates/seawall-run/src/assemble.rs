@@ -3,6 +3,7 @@
 
 use seawall_boundary::{BodyDim, Boundary, BoundaryMethod, BoundaryParams, Dim, WallSpec, Walls};
 use seawall_case::{Relaxation, Scene};
+use seawall_fluid::eos::hydrostatic_tait_density;
 use seawall_fluid::{Particles, Vector};
 
 use crate::error::RunError;
@@ -16,7 +17,8 @@ fn positions_of<const D: usize>(scene: &Scene<D>) -> Vec<Vector<D>> {
         .collect()
 }
 
-/// The fluid particles of a scene.
+/// The fluid particles of a scene, each at the hydrostatic density of its depth below the
+/// free surface ([`hydrostatic_tait_density`]); all of mass `rho0 dp^D`.
 pub fn particles_of<const D: usize>(scene: &Scene<D>) -> Particles<D> {
     let x = positions_of(scene);
     let v = scene
@@ -24,7 +26,13 @@ pub fn particles_of<const D: usize>(scene: &Scene<D>) -> Particles<D> {
         .iter()
         .map(|p| Vector::<D>::from(*p))
         .collect();
-    Particles::new(x, v, scene.params.rho0, scene.mass)
+    let p = &scene.params;
+    let g = p.gravity.iter().map(|g| g * g).sum::<f64>().sqrt();
+    let mut particles = Particles::new(x, v, p.rho0, scene.mass);
+    for (rho, &depth) in particles.rho.iter_mut().zip(&scene.depths) {
+        *rho = hydrostatic_tait_density(depth, g, p.rho0, p.c0, p.gamma);
+    }
+    particles
 }
 
 /// The walls of a scene; an error if fluid starts outside a tank.
@@ -135,6 +143,8 @@ where
         let mut k = keep.iter();
         v.retain(|_| *k.next().unwrap_or(&true));
     }
+    let mut k = keep.iter();
+    scene.depths.retain(|_| *k.next().unwrap_or(&true));
 }
 
 /// The box a run's particles must stay in: the bounding box of the walls and the initial

@@ -299,6 +299,7 @@ where
     restore(&mut boundary, &prog.bodies).map_err(|e| at(&e))?;
     // The particles live in `sim` now.
     (scene.positions, scene.velocities) = (Vec::new(), Vec::new());
+    scene.depths = Vec::new();
     let (frames, bodies, gauges, diagnostics) = writers;
     Ok((sim, boundary, frames, bodies, gauges, diagnostics, prog))
 }
@@ -329,6 +330,7 @@ where
     // positions and gives the initial velocities back at its end.
     if scene.relaxation.is_none() {
         (scene.positions, scene.velocities) = (Vec::new(), Vec::new());
+        scene.depths = Vec::new();
     }
     let t_out = Instant::now();
     write_walls(&opts.out, &boundary.walls.points())?;
@@ -375,7 +377,7 @@ where
                 restore(&mut gated, &prog.bodies)?;
             }
             // The particles live in `sim` now (the relaxation still needs their velocities).
-            scene.positions = Vec::new();
+            (scene.positions, scene.depths) = (Vec::new(), Vec::new());
             if !opts.quiet && std::io::stderr().is_terminal() {
                 eprintln!(
                     "relaxation: the fluid settles for {:.4} s of simulated time before t = 0 \

@@ -499,8 +499,9 @@ where
             let points = body.points();
             // A body may start against a wall it cannot move towards (a box sliding down
             // the end wall, its translation across it locked), not closer than 2h to others.
+            let centre = drop::<D>(&body.rigid.state.com);
             let touching = |p: &Vector<D>| {
-                let near = walls.nearest(p).is_some_and(|(y, n)| {
+                let near = nearest_from_inside(&walls, &centre, p, h).is_some_and(|(y, n)| {
                     y < 2.0 * h * (1.0 - 1e-9) && body.rigid.can_approach(&lift(&n))
                 });
                 near || !walls.escaped(std::slice::from_ref(p)).is_empty()
@@ -697,11 +698,12 @@ where
             if self.walls.distance(&centre) > body.radius + gap {
                 continue;
             }
+            let h = 0.5 * gap;
             for _ in 0..Self::SWEEPS {
                 let deepest = body
                     .points()
                     .iter()
-                    .filter_map(|p| self.walls.nearest(p))
+                    .filter_map(|p| nearest_from_inside(&self.walls, &centre, p, h))
                     .filter(|(y, _)| *y < gap)
                     .min_by(|a, b| a.0.total_cmp(&b.0));
                 match deepest {
@@ -711,8 +713,9 @@ where
             }
             for _ in 0..Self::SWEEPS {
                 let mut any = false;
+                let centre = drop::<D>(&body.rigid.state.com);
                 for p in body.points() {
-                    if let Some((y, n)) = self.walls.nearest(&p)
+                    if let Some((y, n)) = nearest_from_inside(&self.walls, &centre, &p, h)
                         && y < gap * (1.0 + 1e-9)
                     {
                         any |= body.rigid.impact(&lift(&p), &lift(&n)) > 0.0;
@@ -724,6 +727,25 @@ where
             }
         }
     }
+}
+
+/// The distance and unit normal from the walls' nearest point ([`Walls::nearest`]) to a
+/// body's surface point `p`, taken a millionth of `h` inside the body (towards its centre
+/// `centre`): for a point on a wall, which a body held against it (a box sliding down the
+/// end wall) has, `p` less its foot has no direction of its own.
+fn nearest_from_inside<const D: usize>(
+    walls: &Walls<D>,
+    centre: &Vector<D>,
+    p: &Vector<D>,
+    h: f64,
+) -> Option<(f64, Vector<D>)>
+where
+    Dim<D>: WallDim<D>,
+{
+    let inward = (centre - p)
+        .try_normalize(0.0)
+        .unwrap_or_else(Vector::<D>::zeros);
+    walls.nearest(&(p + inward * (1e-6 * h)))
 }
 
 impl<const D: usize> ExternalForces<D> for Boundary<D>

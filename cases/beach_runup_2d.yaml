@@ -19,39 +19,18 @@ dimension: 2
 # d / 20: about 24 000 particles.
 resolution:
   dp: 0.05
-  h_factor: 1.3         # h = 1.3 dp
-
-kernel: cubic_spline
 
 # c0 = 10 sqrt(g d) = 31.3 m/s; the depth also sets the wall force K = g d.
 fluid:
   rho0: 1000.0
-  coef_sound: 10.0
   depth: 1.0
   gamma: 7.0            # Tait exponent [Monaghan 2002, eq. 35]
-
-# Artificial viscosity [Monaghan 2002, eqs. 29-31]; no XSPH.
-viscosity:
-  alpha: 0.1
-  beta: 2.0
-
-xsph:
-  eps: 0.0
-
-# Continuity density [Monaghan 2002, eq. 9] with delta-SPH (Molteni & Colagrossi 2009,
-# Fourtakas et al. 2019).
-density: continuity
-density_diffusion:
-  method: fourtakas
-  delta: 0.1
 
 gravity: [0.0, -9.81]
 
 # t/T = 37.6 (T = sqrt(d/g) = 0.319 s): past the maximum run-up.
 time:
   end: 12.0
-  cfl: 0.2
-  integrator: leapfrog
 
 output:
   interval: 0.25
@@ -64,21 +43,11 @@ limits:
 checkpoint:
   every_minutes: 10.0
 
-# Monaghan & Kajtar (2009) repulsive boundary particles, two per fluid spacing.
-boundary:
-  method: monaghan_kajtar
-  spacing_ratio: 2.0
-  k: auto                   # K = g d
-
 # The flume as one polyline from a CSV file (geometry/README.md): the offshore wall, 50 d of
 # flat bed, then the 1:19.85 slope up to z = 2 d.
 walls:
   - type: polyline
     file: ../geometry/synolakis_flume.csv
-
-# The still water settles for ten acoustic crossings of the depth, with damped velocities,
-# before the wave's velocity is given back at t = 0.
-relaxation: {}
 
 # Still water of level d over the same bed, with the solitary wave on it.
 fluid_regions:

@@ -18,39 +18,18 @@ dimension: 3
 # 40 x 61 x 30 particles in the column; the 1 cm wet bed is one layer of particles.
 resolution:
   dp: 0.01
-  h_factor: 1.3         # h = 1.3 dp
-
-kernel: cubic_spline
 
 # Water; c0 = 10 sqrt(g * 0.3 m) = 17.2 m/s.
 fluid:
   rho0: 1000.0
   depth: 0.3            # the column height
-  coef_sound: 10.0
   gamma: 7.0            # Tait exponent [Monaghan 2002, eq. 35]
-
-# Artificial viscosity [Monaghan 2002, eqs. 29-31]; no XSPH.
-viscosity:
-  alpha: 0.1
-  beta: 2.0
-
-xsph:
-  eps: 0.0
-
-# Continuity density [Monaghan 2002, eq. 9] with delta-SPH (Molteni & Colagrossi 2009,
-# Fourtakas et al. 2019).
-density: continuity
-density_diffusion:
-  method: fourtakas
-  delta: 0.1
 
 gravity: [0.0, 0.0, -9.81]   # z up
 
 # Past the force peak (0.40 s in the record) and the mean-force window 0.8-1.2 s.
 time:
   end: 1.2
-  cfl: 0.2
-  integrator: leapfrog
 
 # 12 frames with the pressure only (3D frames are large; positions are always written).
 output:
@@ -63,12 +42,6 @@ limits:
 
 checkpoint:
   every_minutes: 10.0
-
-# Monaghan & Kos (1999) wall-normal forces on the tank and the column.
-boundary:
-  method: monaghan_kos
-  spacing_ratio: 2.0
-  k: auto
 
 walls:
   - type: tank              # x along the tank, y across, z up; the top is open
@@ -84,15 +57,6 @@ bodies:
     position: [0.96, 0.31, 0.375]
     density: 1000.0         # unused: a fixed body does not move
     motion: fixed
-
-# Before t = 0 the column and the wet bed settle at rest on either side of a gate at
-# x = 0.4 m (ten acoustic crossings of the column's depth, velocities damped); the gate is
-# removed at t = 0. The gate is a mesh of two triangles, their normals towards the column.
-relaxation:
-  gates:
-    - type: mesh
-      vertices: [[0.4, 0.0, 0.0], [0.4, 0.61, 0.0], [0.4, 0.61, 0.75], [0.4, 0.0, 0.75]]
-      triangles: [[0, 2, 1], [0, 3, 2]]
 
 # The fluid force on the column every 2 ms: gauges/F.csv, columns time_s,fx_n,fy_n,fz_n.
 gauges:

@@ -17,39 +17,18 @@ dimension: 2
 # Spacing and smoothing length: 20 particles across the box, 100 down the water depth.
 resolution:
   dp: 0.01
-  h_factor: 1.3         # h = 1.3 dp
 
-kernel: cubic_spline
-
-# Water; c0 = coef_sound * sqrt(g * depth) = 31.3 m/s.
+# Water; c0 = 10 sqrt(g * depth) = 31.3 m/s (the default rule).
 fluid:
   rho0: 1000.0
-  coef_sound: 10.0
   depth: 1.0
   gamma: 7.0            # Tait exponent [Monaghan 2002, eq. 35]
-
-# Artificial viscosity [Monaghan 2002, eqs. 29-31]; no XSPH.
-viscosity:
-  alpha: 0.1
-  beta: 2.0
-
-xsph:
-  eps: 0.0
-
-# Continuity density [Monaghan 2002, eq. 9] with delta-SPH density diffusion (Molteni &
-# Colagrossi 2009, the hydrostatic correction of Fourtakas et al. 2019).
-density: continuity
-density_diffusion:
-  method: fourtakas
-  delta: 0.1
 
 gravity: [0.0, -9.81]
 
 # About six heave periods (the analytic estimate of the period is 0.94 s).
 time:
   end: 6.0
-  cfl: 0.2
-  integrator: leapfrog
 
 # A frame every 10 ms; the body CSV is written at each frame.
 output:
@@ -62,14 +41,6 @@ limits:
 
 checkpoint:
   every_minutes: 10.0
-
-# Adami, Hu & Adams (2012) wall particles: the tank's solid and the box are filled with wall
-# particles that take the fluid's pressure, so the water meets the box's faces (the
-# repulsive walls hold the water off them and the box floats too high: see the README).
-boundary:
-  method: adami
-  wall_viscosity: true      # the artificial viscosity between fluid and wall particles, free-slip
-  spacing_ratio: 2.0        # the box's surface particles, for its contact with the tank
 
 walls:
   - type: tank              # 2 m long, 1.5 m high, open top
@@ -90,9 +61,6 @@ bodies:
 gauges:
   - { name: eta_left, type: elevation, x: 0.4, interval: 0.01 }
   - { name: eta_right, type: elevation, x: 1.6, interval: 0.01 }
-
-# The water settles for ten acoustic crossings of its depth before t = 0, the box held.
-relaxation: {}
 
 fluid_regions:
   - shape: rectangle

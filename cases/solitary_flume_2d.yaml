@@ -5,11 +5,10 @@
 # Compare with the bare end wall: `seawall run cases/solitary_flume_2d.yaml --set sponge=null`.
 version: 1
 dimension: 2
-resolution: { dp: 0.01, h_factor: 1.3 }
+resolution: { dp: 0.01 }
 fluid: { depth: 0.2 }
 time: { end: 4.6 }
 output: { interval: 0.5 }
-relaxation: {}
 walls:
   - { type: tank, min: [0, 0], max: [3, 0.4] }
 bodies:

@@ -13,33 +13,15 @@ dimension: 3
 
 resolution:
   dp: 0.019             # 65 x 53 x 29 particles in the column: about 10^5
-  h_factor: 1.3         # h = 1.3 dp (standard WCSPH choice)
-
-kernel: cubic_spline    # Monaghan (1992)
 
 fluid:
   rho0: 1000.0          # fresh water [kg/m^3]
-  coef_sound: 10.0      # c0 = 10 sqrt(g H) = 23.2 m/s, H = 0.55 m the column height (the fill's)
   gamma: 7.0            # Tait exponent for water, [Monaghan 2002, eq. 35]
-
-viscosity:
-  alpha: 0.1            # [Monaghan 2002, eq. 30]
-  beta: 2.0             # [Monaghan 2002, eq. 31]
-
-xsph:
-  eps: 0.0              # XSPH off
-
-density: continuity     # [Monaghan 2002, eq. 9]
-density_diffusion:      # delta-SPH, Molteni & Colagrossi (2009) with the hydrostatic
-  method: fourtakas     # correction of Fourtakas et al. (2019)
-  delta: 0.1            # the standard coefficient of both papers
 
 gravity: [0.0, 0.0, -9.81]   # [m/s^2], z up
 
 time:
   end: 6.0              # the benchmark's comparison window, 0 to 6 s
-  cfl: 0.2              # standard conservative Courant number
-  integrator: leapfrog  # kick-drift-kick, one force evaluation per step
 
 output:
   interval: 0.25        # 24 frames; 3D frames are large, so only the pressure is written
@@ -52,12 +34,6 @@ limits:
 
 checkpoint:
   every_minutes: 10.0
-
-boundary:
-  method: adami             # Adami, Hu & Adams (2012): the tank's solid and the box filled with
-                            # wall particles that take the fluid's pressure (Monaghan & Kos forces
-                            # held the fluid off the box: P1 plateau -15 %; README)
-  wall_viscosity: true      # [Monaghan 2002, eqs. 29-31] between fluid and wall particles, free-slip
 
 walls:
   - type: tank              # x along the tank, y across, z up; the top is open
@@ -72,14 +48,6 @@ bodies:
     position: [0.744, 0.5, 0.0805]
     density: 1000.0         # unused: a fixed body does not move
     motion: fixed
-
-# Before t = 0 the column settles at rest behind a gate at x = 1.992 m (ten acoustic crossings
-# of its depth, velocities damped on the time scale H/c0); the gate is removed at t = 0.
-relaxation:
-  gates:
-    - type: mesh
-      vertices: [[1.992, 0.0, 0.0], [1.992, 1.0, 0.0], [1.992, 1.0, 1.0], [1.992, 0.0, 1.0]]
-      triangles: [[0, 1, 2], [0, 2, 3]]
 
 # Pressure: the mean over a sensor face 9 mm across on the box's face towards the column
 # (normal +x), 29 mm off the centre line (y = 0.471 m), read dp/2 into the fluid, every 1 ms.

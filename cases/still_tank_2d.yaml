@@ -11,35 +11,16 @@ dimension: 2
 
 resolution:                 # dp and h = 1.3 dp
   dp: 0.01
-  h_factor: 1.3
-
-kernel: cubic_spline        # Monaghan (1992)
 
 fluid:                      # water; c0 = 10 sqrt(g H); depth: the still-water depth H
   rho0: 1000.0
-  coef_sound: 10.0
   depth: 0.5
   gamma: 7.0
-
-viscosity:                  # artificial viscosity [Monaghan 2002, eq. 30]
-  alpha: 0.1
-  beta: 2.0
-
-xsph:                       # off
-  eps: 0.0
-
-density: continuity         # [Monaghan 2002, eq. 9]
-
-density_diffusion:          # delta-SPH with the hydrostatic correction of Fourtakas et al. (2019)
-  method: fourtakas
-  delta: 0.1
 
 gravity: [0.0, -9.81]
 
 time:
   end: 2.5
-  cfl: 0.2
-  integrator: leapfrog
 
 output:                     # a frame every 0.5 s
   interval: 0.5
@@ -48,9 +29,6 @@ output:                     # a frame every 0.5 s
 limits:                     # stop when the density leaves [rho0/2, 2 rho0] or a particle crosses a wall
   density_band: 2.0
   stop_on_penetration: true
-
-boundary:
-  method: adami             # the wall model that holds this tank at rest (docs/method.md)
 
 walls:                      # open-topped, taller than the water
   - type: tank

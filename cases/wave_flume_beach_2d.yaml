@@ -19,23 +19,15 @@ name: wave_flume_beach_2d
 description: "Tutorial: 2D flume, 0.2 m of water, piston solitary wave H = 0.04 m, 1:10 beach, gauges"
 dimension: 2
 
-# Particle spacing dp = d / 20; the wave is 4 dp high. h = 1.3 dp (the default, stated).
+# Particle spacing dp = d / 20; the wave is 4 dp high.
 resolution:
   dp: 0.01
-  h_factor: 1.3
 
-# Water. The depth sets the speed of sound, c0 = coef_sound * sqrt(g * depth) = 14.0 m/s, the
-# wall force scale (boundary.k: auto = g * depth) and the paddle's law (its depth).
+# Water. The depth sets the speed of sound, c0 = 10 sqrt(g * depth) = 14.0 m/s (the default
+# rule), and the paddle's law (its depth).
 fluid:
   rho0: 1000.0
-  coef_sound: 10.0
   depth: 0.2
-
-# delta-SPH density diffusion (Molteni & Colagrossi 2009, with the hydrostatic correction of
-# Fourtakas et al. 2019): smooths the pressure noise of weakly compressible SPH.
-density_diffusion:
-  method: fourtakas
-  delta: 0.1
 
 time:
   end: 7.0              # the run-up peaks near 5.7 s; the last second is the backwash
@@ -68,10 +60,6 @@ fluid_regions:
     max: [6.0, 0.5]
     level: 0.2
     bed: { points: [[0.0, 0.0], [3.0, 0.0], [6.0, 0.3]] }
-
-# Before t = 0 the water settles for ten acoustic crossings of its depth with damped
-# velocities, the paddle held; then the clock starts and the paddle moves.
-relaxation: {}
 
 # Elevation gauges: the free surface on a vertical line, every 10 ms (gauges/<name>.csv).
 # The run-up gauge samples the beach (walls[0] between x = 3 and 6 m) and writes the

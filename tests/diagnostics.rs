@@ -154,6 +154,7 @@ fn free_fall(cfl: f64) -> String {
 dimension: 2
 resolution: {{ dp: 0.01 }}
 viscosity: {{ alpha: 0 }}
+density_diffusion: {{ method: none }}
 time: {{ end: 0.1, cfl: {cfl} }}
 output: {{ interval: 0.05 }}
 diagnostics: {{ interval: 0.002 }}

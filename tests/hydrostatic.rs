@@ -118,9 +118,9 @@ macro_rules! run_in {
 run_in!(run_2d, 2);
 run_in!(run_3d, 3);
 
-/// The wall models of `walls:` (`boundary.method`) and delta-SPH off and on.
+/// The wall models (`boundary.method`) and delta-SPH off and on (the default).
 const WALLS: [&str; 3] = ["monaghan_kajtar", "monaghan_kos", "adami"];
-const DIFFUSION: [&str; 2] = ["", "density_diffusion.method=fourtakas"];
+const DIFFUSION: [&str; 2] = ["density_diffusion.method=none", ""];
 
 /// The table of every configuration (`cargo test --release -p seawall-tests --test
 /// workspace hydrostatic -- --ignored --nocapture`).
@@ -146,9 +146,9 @@ fn still_tank_table() {
                     run_3d(text, &sets, *width, *depth)
                 };
                 let delta = if diffusion.is_empty() {
-                    "off"
-                } else {
                     "fourtakas"
+                } else {
+                    "off"
                 };
                 match f {
                     Ok(f) => println!(
@@ -183,13 +183,11 @@ fn the_still_tank_starts_at_the_hydrostatic_pressure_below_its_surface() {
     }
 }
 
+/// With the default settings (`adami` walls, Fourtakas delta-SPH), and without the delta-SPH.
 #[test]
-fn the_still_tank_with_adami_walls_stays_hydrostatic_for_100_acoustic_periods() {
+fn the_still_tank_with_the_default_settings_stays_hydrostatic_for_100_acoustic_periods() {
     for diffusion in DIFFUSION {
-        let mut sets = vec!["boundary.method=adami"];
-        if !diffusion.is_empty() {
-            sets.push(diffusion);
-        }
+        let sets: Vec<&str> = [diffusion].into_iter().filter(|s| !s.is_empty()).collect();
         let f = run_2d(&tank_2d(), &sets, 1.0, 0.5).unwrap();
         assert!(f.particle_rms < 0.01, "{sets:?}: {f:?}");
         assert!(f.gauge.abs() < 0.005, "{sets:?}: {f:?}");
@@ -198,10 +196,15 @@ fn the_still_tank_with_adami_walls_stays_hydrostatic_for_100_acoustic_periods() 
     }
 }
 
-/// The default repulsive walls hold the tank to the end but miss the targets: the fill's
-/// first row, dp/2 off the floor, is closer than the walls' equilibrium stand-off, so the
-/// water is lifted about a dp and rings (docs/method.md, "Initial state").
+/// The repulsive walls hold the tank to the end but miss the targets: the fill's first row,
+/// dp/2 off the floor, is closer than the walls' equilibrium stand-off, so the water is lifted
+/// about a dp and rings (docs/method.md, "Initial state").
 #[test]
-fn the_still_tank_with_the_default_walls_runs_to_the_end() {
-    run_2d(&tank_2d(), &[], 1.0, 0.5).unwrap();
+fn the_still_tank_with_repulsive_walls_runs_to_the_end() {
+    for walls in [
+        "boundary.method=monaghan_kajtar",
+        "boundary.method=monaghan_kos",
+    ] {
+        run_2d(&tank_2d(), &[walls], 1.0, 0.5).unwrap();
+    }
 }

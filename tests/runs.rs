@@ -19,6 +19,11 @@ fn case(name: &str, sets: &[&str]) -> seawall_case::Case {
     load_case("cases", name, sets)
 }
 
+/// The dam break's gate at x = a with a relaxation before t = 0 behind it (the case starts
+/// hydrostatic and has none).
+const GATED_RELAXATION: &str =
+    "relaxation={gates: [{type: polyline, points: [[0.05715, 0.0], [0.05715, 0.1715]]}]}";
+
 fn options(dir: &Path) -> RunOptions {
     RunOptions {
         quiet: true,
@@ -148,7 +153,8 @@ fn a_run_that_stops_writes_the_state_before_the_failed_step() {
         "dam_break_2d.yaml",
         &[
             "resolution.dp=0.005715",
-            "relaxation=null",
+            // The repulsive walls' kick at the corner leaves a 1 % band at the second step.
+            "boundary.method=monaghan_kajtar",
             "limits.density_band=1.01",
             "output.interval=0.001",
         ],
@@ -406,6 +412,7 @@ fn adami_walls_that_would_fill_the_fluid_are_refused_before_the_run() {
     let sets = [
         "resolution.dp=0.005715",
         "boundary.method=adami",
+        GATED_RELAXATION,
         "relaxation.gates[0].points=[[0.05715, 0.1715], [0.05715, 0.0]]",
     ];
     let scene = case("dam_break_2d.yaml", &sets).build::<2>().unwrap();
@@ -424,7 +431,12 @@ fn a_repulsive_gate_holds_a_column_and_a_wet_bed_apart_with_adami_walls() {
     let gate = 0.05715;
     let regions = "fluid_regions=[{shape: rectangle, min: [0.0, 0.0], max: [0.05715, 0.1143]}, \
                    {shape: rectangle, min: [0.05715, 0.0], max: [0.3429, 0.01143]}]";
-    let sets = ["resolution.dp=0.005715", "boundary.method=adami", regions];
+    let sets = [
+        "resolution.dp=0.005715",
+        "boundary.method=adami",
+        GATED_RELAXATION,
+        regions,
+    ];
     let scene = case("dam_break_2d.yaml", &sets).build::<2>().unwrap();
     let err = refusal(&scene);
     assert!(err.contains("relaxation.gate_force: monaghan_kos"), "{err}");
@@ -501,7 +513,7 @@ fn a_disk_that_fills_up_stops_the_run_naming_the_file() {
         .expect_err("the disk is too small for the run")
         .to_string();
     assert!(
-        err.contains("No space left on device") && err.contains("frame_"),
+        err.contains("No space left on device") && err.contains("/frames/"),
         "{err}"
     );
     assert!(
@@ -717,12 +729,14 @@ fn a_solitary_wave_paddle_makes_a_wave_of_its_height() {
     );
 }
 
-/// A 2D blob thrown at 20 m/s (no gravity) towards `target` in a 1 m tank whose boundary
-/// force is far too weak (K = 1e-9 m^2/s^2) to stop it, plus the case lines `extra`.
+/// A 2D blob thrown at 20 m/s (no gravity) towards `target` in a 1 m tank whose Monaghan &
+/// Kajtar boundary force is far too weak (K = 1e-9 m^2/s^2) to stop it, plus the case lines
+/// `extra`.
 fn thrown_blob(velocity: [f64; 2], extra: &str) -> seawall_case::Scene<2> {
     let text = format!(
         "version: 1\ndimension: 2\nresolution: {{dp: 0.01}}\nfluid: {{c0: 20.0}}\n\
-         gravity: [0.0, 0.0]\ntime: {{end: 0.1}}\nboundary: {{k: 1.0e-9}}\n\
+         gravity: [0.0, 0.0]\ntime: {{end: 0.1}}\n\
+         boundary: {{method: monaghan_kajtar, k: 1.0e-9}}\n\
          walls:\n  - {{type: tank, min: [0.0, 0.0], max: [1.0, 1.0]}}\n{extra}\
          fluid_regions:\n  - shape: circle\n    center: [0.2, 0.5]\n    radius: 0.05\n    \
          velocity: [{}, {}]\n",

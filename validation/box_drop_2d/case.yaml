@@ -8,34 +8,16 @@ dimension: 2
 
 resolution:
   dp: 0.005             # D / 40
-  h_factor: 1.3
-
-kernel: cubic_spline
 
 fluid:
   rho0: 1000.0
-  coef_sound: 10.0      # c0 = 10 sqrt(g D) = 14.0 m/s, 10 x the box's impact speed 1.4 m/s
   depth: 0.2
   gamma: 7.0
-
-viscosity:
-  alpha: 0.1
-  beta: 2.0
-
-xsph:
-  eps: 0.0
-
-density: continuity
-density_diffusion:      # delta-SPH, Molteni & Colagrossi (2009) with the hydrostatic
-  method: fourtakas     # correction of Fourtakas et al. (2019)
-  delta: 0.1            # the standard coefficient of both papers
 
 gravity: [0.0, -9.81]
 
 time:
   end: 2.0              # the wave (celerity ~ sqrt(g D) = 1.4 m/s) passes both gauges
-  cfl: 0.2
-  integrator: leapfrog
 
 output:
   interval: 0.01
@@ -48,14 +30,6 @@ limits:
 checkpoint:
   every_minutes: 10.0
 
-boundary:
-  method: monaghan_kajtar
-  spacing_ratio: 2.0
-  k: 19.6                   # K = c0 V_impact (14.0 x 1.4 m^2/s^2) = 10 g D: the wall force must hold the
-                            # impact pressure rho c0 V. With K = g D (auto) water under the plunging box
-                            # goes through the floor (--quick --set boundary.k=auto: a particle leaves the
-                            # domain at t = 0.756 s).
-
 walls:
   - type: tank              # 3 m long, 0.6 m high, open top
     min: [0.0, 0.0]
@@ -66,7 +40,7 @@ bodies:
   - name: box
     shape: box
     size: [0.3, 0.3]
-    position: [0.1525, 0.45] # against the end wall (dp/2 off it: no fluid between); bottom 0.1 m above the still water
+    position: [0.15, 0.45]  # against the end wall, no fluid between; bottom 0.1 m above the still water
     mass: 180.0             # kg per metre (density 2000 kg/m^3)
     motion: free
     locked: [x, rotation]   # slides down the end wall
@@ -74,8 +48,6 @@ bodies:
 gauges:                     # free-surface elevation 5 D and 10 D from the end wall
   - { name: eta_1m, type: elevation, x: 1.0, interval: 0.005 }
   - { name: eta_2m, type: elevation, x: 2.0, interval: 0.005 }
-
-relaxation: {}              # the water settles at rest before t = 0, the box held
 
 fluid_regions:
   - shape: rectangle

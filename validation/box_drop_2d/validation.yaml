@@ -4,7 +4,6 @@ code: box_drop_2d   # the analysis in Rust (crates/seawall-validate/src/box_drop
 metric: "|crest speed between the gauges over sqrt(g (D + A)) - 1| (celerity_error): no measurement exists, the solitary celerity is the analytic reference"
 error_keys: [celerity_error]
 quick:
-  # The box's gap to the end wall follows the spacing (dp/2).
   set: ["resolution.dp=0.01"]
   expect: pass
   checks: bodies, wall contact and gauges at dp = 0.01 m; the box reaches the bed, no fluid leaves the tank, a crest passes both gauges

@@ -11,34 +11,16 @@ dimension: 3
 
 resolution:
   dp: 0.01              # 40 x 61 x 30 particles in the column; the 1 cm wet bed is one layer
-  h_factor: 1.3         # h = 1.3 dp (standard WCSPH choice)
-
-kernel: cubic_spline    # Monaghan (1992)
 
 fluid:
   rho0: 1000.0          # fresh water [kg/m^3]
   depth: 0.3            # the column height
-  coef_sound: 10.0      # c0 = 10 sqrt(g H) = 17.2 m/s
   gamma: 7.0            # Tait exponent for water, seed eq (35)
-
-viscosity:
-  alpha: 0.1            # seed eq (30)
-  beta: 2.0             # seed eq (31)
-
-xsph:
-  eps: 0.0              # XSPH off
-
-density: continuity     # seed eq (9)
-density_diffusion:      # delta-SPH, Molteni & Colagrossi (2009) with the hydrostatic
-  method: fourtakas     # correction of Fourtakas et al. (2019)
-  delta: 0.1            # the standard coefficient of both papers
 
 gravity: [0.0, 0.0, -9.81]   # [m/s^2], z up
 
 time:
   end: 1.2              # past the peak (0.40 s) and the mean-force window (0.8 to 1.2 s)
-  cfl: 0.2              # standard conservative Courant number
-  integrator: leapfrog  # kick-drift-kick, one force evaluation per step
 
 output:
   interval: 0.1         # 12 frames, the pressure only (3D frames are large)
@@ -50,11 +32,6 @@ limits:
 
 checkpoint:
   every_minutes: 10.0
-
-boundary:
-  method: monaghan_kos      # the 3D wall force (see cases/dam_break_3d.yaml)
-  spacing_ratio: 2.0
-  k: auto
 
 walls:
   - type: tank              # x along the tank, y across, z up; the top is open
@@ -69,15 +46,6 @@ bodies:
     position: [0.96, 0.31, 0.375]
     density: 1000.0         # unused: a fixed body does not move
     motion: fixed
-
-# Before t = 0 the column and the wet bed settle at rest on either side of a gate at x = 0.4 m
-# (ten acoustic crossings of the column's depth, velocities damped on the time scale H/c0);
-# the gate is removed at t = 0.
-relaxation:
-  gates:
-    - type: mesh
-      vertices: [[0.4, 0.0, 0.0], [0.4, 0.61, 0.0], [0.4, 0.61, 0.75], [0.4, 0.0, 0.75]]
-      triangles: [[0, 2, 1], [0, 3, 2]]   # normals (b - a) x (c - a) towards the column (-x)
 
 # The streamwise fluid force on the column, every 2 ms (the digitized record is about 5 ms
 # apart at the peak).

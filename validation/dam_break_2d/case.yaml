@@ -12,32 +12,15 @@ dimension: 2
 
 resolution:
   dp: 0.00142875        # a / 40: 40 particles across the column, 80 up it
-  h_factor: 1.3         # h = 1.3 dp (standard WCSPH choice)
-
-kernel: cubic_spline    # Monaghan (1992), the default
 
 fluid:
   rho0: 1000.0          # fresh water [kg/m^3]
-  coef_sound: 10.0      # c0 = 10 sqrt(g H), H = column height 2a (fluid.depth left to the fill)
   gamma: 7.0            # Tait exponent for water, [Monaghan 2002, eq. 35]
-
-viscosity:
-  alpha: 0.1            # [Monaghan 2002, eq. 30]; alpha_0 ~ 0.1 (Morris & Monaghan, quoted after [Monaghan 2002, eq. 34])
-  beta: 2.0             # factor of |v_ab . j| in the signal velocity, [Monaghan 2002, eq. 31]
-
-xsph:
-  eps: 0.0              # XSPH off
-
-density: continuity     # [Monaghan 2002, eq. 9]
-# No density diffusion: the surge front does not need it (validation/dam_break_2d/README.md:
-# no consistent change of the front error at a/dp = 20 to 80).
 
 gravity: [0.0, -9.81]   # [m/s^2]
 
 time:
   end: 0.175            # T = t sqrt(2g/a) = 3.24: front near Z = 4, short of the far wall (Z = 6)
-  cfl: 0.2              # standard conservative Courant number
-  integrator: leapfrog  # kick-drift-kick, one force evaluation per step
 
 output:
   interval: 0.005       # 36 frames
@@ -53,11 +36,6 @@ checkpoint:
 diagnostics:
   interval: 0.005       # mass, momentum and energy totals in runs/<case>/diagnostics.csv, per frame
 
-boundary:
-  method: monaghan_kajtar   # Monaghan & Kajtar (2009) repulsive boundary particles
-  spacing_ratio: 2.0        # two boundary particles per fluid spacing
-  k: auto                   # K = |g| * H
-
 walls:
   - type: tank              # 6a long, 3a high, open top
     min: [0.0, 0.0]
@@ -68,17 +46,6 @@ walls:
 # every 0.25 ms (0.0046 in T = t sqrt(2g/a)); gauges/front.csv, columns time_s,x_front_m.
 gauges:
   - { name: front, type: front, interval: 0.00025 }
-
-# Before t = 0 the column settles, with damped velocities, for ten acoustic crossings of its
-# depth behind a gate at x = a, as the experiment's column stood at rest behind its gate; the
-# gate is removed at t = 0. Without it the repulsive wall forces kick the fluid filled right
-# up to the walls at the first step.
-relaxation:
-  # duration: 10 depth / c0 (default; ten acoustic crossings of the depth H = 2a)
-  # damping_time: depth / c0 (default; v *= exp(-dt / damping_time) each step)
-  gates:
-    - type: polyline        # the gate: x = a, from the floor to the top of the tank
-      points: [[0.05715, 0.0], [0.05715, 0.1715]]
 
 fluid_regions:
   - shape: rectangle        # the column: a wide, 2a high, at the back wall

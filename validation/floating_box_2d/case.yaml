@@ -9,34 +9,16 @@ dimension: 2
 
 resolution:
   dp: 0.01              # 20 particles across the box, 100 down the water depth
-  h_factor: 1.3         # h = 1.3 dp (standard WCSPH choice)
-
-kernel: cubic_spline
 
 fluid:
   rho0: 1000.0
-  coef_sound: 10.0      # c0 = 10 sqrt(g H), H = 1 m
   depth: 1.0
   gamma: 7.0
-
-viscosity:
-  alpha: 0.1            # seed eq (30)
-  beta: 2.0
-
-xsph:
-  eps: 0.0
-
-density: continuity
-density_diffusion:      # delta-SPH, Molteni & Colagrossi (2009) with the hydrostatic
-  method: fourtakas     # correction of Fourtakas et al. (2019)
-  delta: 0.1            # the standard coefficient of both papers
 
 gravity: [0.0, -9.81]
 
 time:
   end: 6.0              # about six heave periods (analytic estimate 0.94 s)
-  cfl: 0.2
-  integrator: leapfrog
 
 output:
   interval: 0.01        # body CSV every 10 ms
@@ -48,13 +30,6 @@ limits:
 
 checkpoint:
   every_minutes: 10.0
-
-boundary:
-  method: adami             # Adami, Hu & Adams (2012): the tank's solid and the box filled with
-                            # wall particles that take the fluid's pressure (the repulsive walls'
-                            # standoff read the draft 14 % short; README)
-  wall_viscosity: true      # seed eqs (29)-(31) between fluid and wall particles, free-slip
-  spacing_ratio: 2.0        # the box's surface particles, for its contact with the tank
 
 walls:
   - type: tank              # 2 m long, 1.5 m high, open top
@@ -73,9 +48,6 @@ bodies:
 gauges:                     # the free surface away from the box, for the draft
   - { name: eta_left, type: elevation, x: 0.4, interval: 0.01 }
   - { name: eta_right, type: elevation, x: 1.6, interval: 0.01 }
-
-# The water settles for ten acoustic crossings of its depth before t = 0 with the box held.
-relaxation: {}
 
 fluid_regions:
   - shape: rectangle

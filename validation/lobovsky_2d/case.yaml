@@ -11,33 +11,15 @@ dimension: 2
 
 resolution:
   dp: 0.005             # H / 60: 120 x 60 particles in the column
-  h_factor: 1.3         # h = 1.3 dp (standard WCSPH choice)
-
-kernel: cubic_spline    # Monaghan (1992)
 
 fluid:
   rho0: 1000.0          # fresh water [kg/m^3]
-  coef_sound: 10.0      # c0 = 10 sqrt(g H) = 17.2 m/s, H = 0.3 m the column height (the fill's)
   gamma: 7.0            # Tait exponent for water, seed eq (35)
-
-viscosity:
-  alpha: 0.1            # seed eq (30)
-  beta: 2.0             # seed eq (31)
-
-xsph:
-  eps: 0.0              # XSPH off
-
-density: continuity     # seed eq (9)
-density_diffusion:      # delta-SPH, Molteni & Colagrossi (2009) with the hydrostatic
-  method: fourtakas     # correction of Fourtakas et al. (2019)
-  delta: 0.1            # the standard coefficient of both papers
 
 gravity: [0.0, -9.81]   # [m/s^2]
 
 time:
   end: 0.97             # t sqrt(g/H) = 5.55, past the plateau window (3 to 5.5); see README.md
-  cfl: 0.2              # standard conservative Courant number
-  integrator: leapfrog  # kick-drift-kick, one force evaluation per step
 
 output:
   interval: 0.05        # 25 frames
@@ -52,23 +34,11 @@ limits:
 checkpoint:
   every_minutes: 10.0
 
-boundary:
-  method: monaghan_kajtar   # Monaghan & Kajtar (2009) repulsive boundary particles
-  spacing_ratio: 2.0        # two boundary particles per fluid spacing
-  k: auto                   # K = |g| H
-
 walls:
   - type: tank              # 1.61 m long, 0.6 m high, open top (the height: see README.md)
     min: [0.0, 0.0]
     max: [1.61, 0.6]
     open_top: true
-
-# Before t = 0 the column settles at rest behind a gate at x = 0.6 m (ten acoustic crossings
-# H/c0 of its depth, velocities damped on the time scale H/c0); the gate is removed at t = 0.
-relaxation:
-  gates:
-    - type: polyline
-      points: [[0.6, 0.0], [0.6, 0.6]]
 
 # Pressure: the mean over each sensor's face, a 4.2 mm panel on the downstream wall read the
 # default dp/2 into the fluid, every 0.2 ms (t sqrt(g/H) steps of 0.0011). P1's face reaches

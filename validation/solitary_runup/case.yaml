@@ -14,34 +14,16 @@ dimension: 2
 
 resolution:
   dp: 0.05              # d / 20
-  h_factor: 1.3         # h = 1.3 dp (standard WCSPH choice)
-
-kernel: cubic_spline    # Monaghan (1992), the seed's default
 
 fluid:
   rho0: 1000.0
-  coef_sound: 10.0      # c0 = 10 sqrt(g d) = 31.3 m/s
   depth: 1.0            # d, the still-water depth (for c0 and the wall force K = g d)
   gamma: 7.0            # Tait exponent, seed eq (35)
-
-viscosity:
-  alpha: 0.1            # seed eq (30); alpha_0 ~ 0.1 (Morris & Monaghan)
-  beta: 2.0             # seed eq (31)
-
-xsph:
-  eps: 0.0              # XSPH off
-
-density: continuity     # seed eq (9)
-density_diffusion:      # delta-SPH, Molteni & Colagrossi (2009) with the hydrostatic
-  method: fourtakas     # correction of Fourtakas et al. (2019)
-  delta: 0.1            # the standard coefficient of both papers
 
 gravity: [0.0, -9.81]
 
 time:
   end: 12.0             # t/T = 37.6 (T = sqrt(d/g) = 0.319 s): past the maximum run-up
-  cfl: 0.2
-  integrator: leapfrog
 
 output:
   interval: 0.25
@@ -54,18 +36,9 @@ limits:
 checkpoint:
   every_minutes: 10.0
 
-boundary:
-  method: monaghan_kajtar   # Monaghan & Kajtar (2009) repulsive boundary particles
-  spacing_ratio: 2.0
-  k: auto                   # K = g d
-
 walls:
   - type: polyline          # the offshore wall, the flat bed and the beach
     file: ../../geometry/synolakis_flume.csv
-
-# The still water settles at rest for ten acoustic crossings of the depth, with damped
-# velocities, before the wave's velocity is given back at t = 0.
-relaxation: {}
 
 fluid_regions:
   - shape: still_water

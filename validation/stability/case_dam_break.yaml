@@ -9,30 +9,15 @@ dimension: 2
 
 resolution:
   dp: 0.0028575         # a / 20
-  h_factor: 1.3
-
-kernel: cubic_spline
 
 fluid:
   rho0: 1000.0
-  coef_sound: 10.0      # c0 = 10 sqrt(g H), H = 2a
   gamma: 7.0
-
-viscosity:
-  alpha: 0.1
-  beta: 2.0
-
-xsph:
-  eps: 0.0
-
-density: continuity
 
 gravity: [0.0, -9.81]
 
 time:
   end: 0.175            # T = t sqrt(2g/a) = 3.24: the front short of the far wall
-  cfl: 0.2
-  integrator: leapfrog
 
 output:
   interval: 0.025       # 8 frames
@@ -44,21 +29,11 @@ limits:
 diagnostics:
   interval: 0.005
 
-boundary:
-  method: monaghan_kajtar
-  spacing_ratio: 2.0
-  k: auto
-
 walls:
   - type: tank
     min: [0.0, 0.0]
     max: [0.3429, 0.1715]
     open_top: true
-
-relaxation:
-  gates:
-    - type: polyline
-      points: [[0.05715, 0.0], [0.05715, 0.1715]]
 
 fluid_regions:
   - shape: rectangle

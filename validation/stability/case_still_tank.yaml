@@ -1,6 +1,6 @@
 # The still tank of `seawall validate stability` (studies 3, 5, 6): water H = 0.1 m deep in a
-# tank 2H long, settled for ten acoustic crossings H/c0 (the default relaxation), then left
-# alone for 100 crossings: 100 H/c0 = 100 x 0.1 / (10 sqrt(9.81 x 0.1)) = 1.0096 s. Nothing
+# tank 2H long, starting at the hydrostatic pressure (the default initial state), left
+# alone for 100 acoustic crossings H/c0: 100 H/c0 = 100 x 0.1 / (10 sqrt(9.81 x 0.1)) = 1.0096 s. Nothing
 # should move; the study reads the pressure at mid-depth, the free surface and the kinetic
 # energy.
 version: 1
@@ -10,31 +10,16 @@ dimension: 2
 
 resolution:
   dp: 0.005             # H / 20
-  h_factor: 1.3
-
-kernel: cubic_spline
 
 fluid:
   rho0: 1000.0
-  coef_sound: 10.0      # c0 = 10 sqrt(g H) = 9.905 m/s
   depth: 0.1
   gamma: 7.0
-
-viscosity:
-  alpha: 0.1
-  beta: 2.0
-
-xsph:
-  eps: 0.0
-
-density: continuity
 
 gravity: [0.0, -9.81]
 
 time:
   end: 1.0096           # 100 H/c0
-  cfl: 0.2
-  integrator: leapfrog
 
 output:
   interval: 0.1
@@ -45,18 +30,11 @@ limits:
 diagnostics:
   interval: 0.01
 
-boundary:
-  method: monaghan_kajtar
-  spacing_ratio: 2.0
-  k: auto
-
 walls:
   - type: tank
     min: [0.0, 0.0]
     max: [0.2, 0.15]
     open_top: true
-
-relaxation: {}          # 10 H/c0 of damped settling before t = 0
 
 fluid_regions:
   - shape: rectangle

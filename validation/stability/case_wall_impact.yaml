@@ -11,31 +11,17 @@ dimension: 2
 
 resolution:
   dp: 0.005             # 20 particles across the block
-  h_factor: 1.3
-
-kernel: cubic_spline
 
 fluid:
   rho0: 1000.0
   c0: 20.0              # 10 U for U = 2 m/s; the study sets it per speed
-  depth: 0.1            # the block's height: K = g H (boundary.k: auto)
+  depth: 0.1            # the block's height: K = g H of the repulsive walls (boundary.k: auto)
   gamma: 7.0
-
-viscosity:
-  alpha: 0.1
-  beta: 2.0
-
-xsph:
-  eps: 0.0
-
-density: continuity
 
 gravity: [0.0, -9.81]
 
 time:
   end: 0.3
-  cfl: 0.2
-  integrator: leapfrog
 
 output:
   interval: 0.01
@@ -46,11 +32,6 @@ limits:
 
 diagnostics:
   interval: 0.01
-
-boundary:
-  method: monaghan_kajtar
-  spacing_ratio: 2.0
-  k: auto
 
 walls:
   - type: tank

@@ -72,7 +72,7 @@ analysis:
         - { label: 2 m/s, set: ["fluid_regions[0].velocity=[2,0]", fluid.c0=20] }
         - { label: 5 m/s, set: ["fluid_regions[0].velocity=[5,0]", fluid.c0=50], full: true }
         - { label: 10 m/s, set: ["fluid_regions[0].velocity=[10,0]", fluid.c0=100] }
-      recommended: [[Monaghan & Kajtar, 10 m/s]]
+      recommended: [[Adami et al., 10 m/s]]
     rest:
       rows:
         - { label: recommended settings }
@@ -86,9 +86,9 @@ analysis:
         - { label: still tank }
         - { label: dam break }
       cols:
-        - { label: none, set: [density_diffusion=null] }
+        - { label: none, set: ["density_diffusion={method: none}"] }
         - { label: "Fourtakas δ = 0.1", set: ["density_diffusion={method: fourtakas, delta: 0.1}"] }
-      recommended: [[still tank, none], [dam break, none]]
+      recommended: [[still tank, "Fourtakas δ = 0.1"], [dam break, "Fourtakas δ = 0.1"]]
     tensile:
       rows:
         - { label: no artificial stress }

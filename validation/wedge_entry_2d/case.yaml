@@ -9,36 +9,19 @@ dimension: 2
 
 resolution:
   dp: 0.01              # 120 particles across the wedge, 110 down the water depth
-  h_factor: 1.3         # h = 1.3 dp (standard WCSPH choice)
-
-kernel: cubic_spline    # Monaghan (1992), the seed's default
 
 fluid:
   rho0: 1000.0          # fresh water [kg/m^3]
   c0: 170.0             # 10 x the largest speed expected (the seed's rule): Wagner's (1932) spray
                         # root, (pi/2) V cot(25 deg) = 17.0 m/s at V = 5.05 m/s (10 V = 50.5 m/s
                         # let the jets reach Mach 0.32; README)
-  depth: 1.1            # still-water depth [m] (the relaxation's and the diffusion's H)
+  depth: 1.1            # still-water depth [m] (the hydrostatic start's and the diffusion's H)
   gamma: 7.0            # Tait exponent for water, seed eq (35)
-
-viscosity:
-  alpha: 0.1            # seed eq (30)
-  beta: 2.0             # seed eq (31)
-
-xsph:
-  eps: 0.0              # XSPH off
-
-density: continuity     # seed eq (9)
-density_diffusion:      # delta-SPH, Molteni & Colagrossi (2009) with the hydrostatic
-  method: fourtakas     # correction of Fourtakas et al. (2019)
-  delta: 0.1            # the standard coefficient of both papers
 
 gravity: [0.0, -9.81]
 
 time:
   end: 0.042            # the 40 ms record plus the 1 dp / 5.05 m/s before the apex reaches the surface
-  cfl: 0.2
-  integrator: leapfrog
 
 output:
   interval: 0.0005      # the body CSV gets a row every 0.5 ms
@@ -49,13 +32,6 @@ limits:
 
 checkpoint:
   every_minutes: 10.0
-
-boundary:
-  method: adami             # Adami, Hu & Adams (2012): the tank's solid and the wedge filled with
-                            # wall particles that take the fluid's pressure (the Kajtar walls let
-                            # the slamming pressure push water into the wedge, or, with a K that
-                            # holds it, keep it off the faces and slow the wedge; README)
-  wall_viscosity: true      # seed eqs (29)-(31) between fluid and wall particles, free-slip
 
 walls:
   - type: tank              # 2.5 m wide, 1.3 m high, open top
@@ -72,10 +48,6 @@ bodies:
     velocity: [0.0, -5.05]
     motion: free
     locked: [x, rotation]   # the experiment's wedge falls along guides
-
-# The water settles at rest for ten acoustic crossings of the depth before t = 0 (the
-# repulsive walls would otherwise kick it off the walls at the first step); the wedge is held.
-relaxation: {}
 
 fluid_regions:
   - shape: rectangle

@@ -4,7 +4,8 @@
 //! "Smoothed Particle Hydrodynamics Code Basics" (2002).
 
 use crate::schema::{
-    BoundaryMethod, DensityChoice, IntegratorChoice, KernelChoice, OutputField, ViscosityFormChoice,
+    BoundaryMethod, DensityChoice, DiffusionChoice, IntegratorChoice, KernelChoice, OutputField,
+    ViscosityFormChoice,
 };
 
 /// The only schema version this crate reads.
@@ -91,6 +92,13 @@ pub const ARTIFICIAL_STRESS_EPSILON: f64 = 0.2;
 /// `P_a >= 0`), so a flow that stays in compression is unchanged by it.
 pub const ARTIFICIAL_STRESS_N: f64 = 4.0;
 
+/// `density_diffusion.method`: delta-SPH with the hydrostatic part of the density difference
+/// taken out (Fourtakas et al. 2019), the density diffusion of DualSPHysics since version 5:
+/// it smooths the pressure noise of impacts and keeps water at rest hydrostatic (Molteni &
+/// Colagrossi's term diffuses the hydrostatic density gradient itself). `none` switches it
+/// off; with `density: summation` there is none.
+pub const DIFFUSION_METHOD: DiffusionChoice = DiffusionChoice::Fourtakas;
+
 /// `density_diffusion.delta`: 0.1 (Molteni & Colagrossi 2009; the value DualSPHysics and
 /// most delta-SPH studies use).
 pub const DIFFUSION_DELTA: f64 = 0.1;
@@ -136,8 +144,12 @@ pub const DENSITY_BAND: f64 = 2.0;
 /// result after it is suspect.
 pub const STOP_ON_PENETRATION: bool = true;
 
-/// `boundary.method`: Monaghan & Kajtar (2009) repulsive boundary particles.
-pub const BOUNDARY_METHOD: BoundaryMethod = BoundaryMethod::MonaghanKajtar;
+/// `boundary.method`: Adami, Hu & Adams (2012) wall particles, for every wall and body in 2D
+/// and 3D. Measured against the repulsive walls on every validation, the stability study and
+/// the still tanks (docs/method.md, "The wall models measured side by side"), they alone let
+/// no fluid through anywhere, hold the first row at dp/2 with no gap, and read the hydrostatic
+/// pressure on a still tank's floor without the repulsive rows' overshoot.
+pub const BOUNDARY_METHOD: BoundaryMethod = BoundaryMethod::Adami;
 
 /// `boundary.wall_viscosity` (Adami et al. walls): on. The artificial viscosity of eqs
 /// (29)-(31) acts between fluid and wall particles as between fluid particles, with the wall

@@ -34,7 +34,8 @@ pub struct CaseSpec {
     pub xsph: Option<XsphSpec>,
     /// How density is obtained.
     pub density: Option<DensityChoice>,
-    /// Density diffusion (delta-SPH) in the continuity equation; absent: off.
+    /// Density diffusion (delta-SPH) in the continuity equation; absent: the default
+    /// (`defaults::DIFFUSION_METHOD`).
     pub density_diffusion: Option<DiffusionSpec>,
     /// Artificial stress against the tensile instability (Monaghan 2000); absent: off.
     pub artificial_stress: Option<ArtificialStressSpec>,
@@ -231,6 +232,8 @@ pub enum DiffusionChoice {
     /// Molteni & Colagrossi with the hydrostatic density difference taken out (Fourtakas et
     /// al. 2019).
     Fourtakas,
+    /// No density diffusion.
+    None,
 }
 
 /// `time:`

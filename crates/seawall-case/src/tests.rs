@@ -88,35 +88,35 @@ fn dam_break_2d_parses_and_fills_40_by_80() {
             open_top: true
         }]
     );
-    // Ten acoustic crossings behind a gate at x = a.
-    let r = s
-        .relaxation
-        .as_ref()
-        .expect("the case has a relaxation section");
-    assert!((r.duration - 10.0 * s.depth / s.params.c0).abs() < 1e-15);
-    assert!((r.duration - 0.108).abs() < 1e-3, "duration {}", r.duration);
-    assert!((r.damping_time - s.depth / s.params.c0).abs() < 1e-15);
-    assert_eq!(
-        r.gates,
-        vec![seawall_boundary::WallSpec::Polyline {
-            points: vec![[0.05715, 0.0], [0.05715, 0.1715]]
-        }]
-    );
-    // Everything is explicit except what the fill decides, and the optional terms that
-    // are off when absent.
+    // The column starts hydrostatic: no relaxation.
+    assert!(s.relaxation.is_none());
+    // Everything the case sets is physics, geometry, resolution and output: the method is
+    // the defaults', and the fill decides the depth.
     let keys: Vec<&str> = s.defaults_applied.iter().map(|(k, _)| k.as_str()).collect();
     assert_eq!(
         keys,
         [
+            "resolution.h_factor",
+            "kernel",
+            "fluid.coef_sound",
             "viscosity.form",
             "viscosity.variable",
+            "viscosity.alpha",
+            "viscosity.beta",
             "viscosity.balsara",
             "artificial_stress",
+            "xsph.eps",
+            "density",
+            "density_diffusion.method",
+            "density_diffusion.delta",
+            "time.cfl",
+            "time.integrator",
+            "boundary.method",
+            "boundary.wall_viscosity",
+            "boundary.spacing_ratio",
             "fluid.depth",
             "fluid.c0",
-            "boundary.k",
-            "relaxation.duration",
-            "relaxation.damping_time"
+            "boundary.k"
         ]
     );
 }
@@ -130,23 +130,7 @@ fn dam_break_3d_fills_10_by_15_by_20() {
     assert!((s.depth - 0.4).abs() < 1e-12);
     assert_eq!(s.params.gravity, [0.0, 0.0, -9.81]);
     assert!((s.mass - 1000.0 * 0.02f64.powi(3)).abs() < 1e-15);
-    let r = s
-        .relaxation
-        .as_ref()
-        .expect("the case has a relaxation section");
-    assert!((r.duration - 10.0 * 0.4 / s.params.c0).abs() < 1e-15);
-    match r.gates.as_slice() {
-        [
-            seawall_boundary::WallSpec::TriMesh {
-                vertices,
-                triangles,
-            },
-        ] => {
-            assert!(vertices.iter().all(|v| v[0] == 0.2));
-            assert_eq!(triangles.len(), 2);
-        }
-        other => panic!("expected one mesh gate, found {other:?}"),
-    }
+    assert!(s.relaxation.is_none());
     let e = case.build::<2>().unwrap_err();
     assert!(
         e.to_string()
@@ -237,12 +221,12 @@ fn boundary_k_scales_the_monaghan_kos_force() {
             .build::<3>()
             .unwrap()
     };
-    let s = build(&[]);
+    let s = build(&["boundary.method=monaghan_kos"]);
     let c0 = s.params.c0;
     assert_eq!(s.boundary.kos_scale, 0.01 * c0 * c0);
     let recorded = default_of(&s.defaults_applied, "boundary.k").unwrap();
     assert!(recorded.contains("0.01 c0^2, Monaghan & Kos"), "{recorded}");
-    let s = build(&["boundary.k=19.6"]);
+    let s = build(&["boundary.method=monaghan_kos", "boundary.k=19.6"]);
     assert_eq!(s.boundary.kos_scale, 19.6);
     let s = build(&["boundary.method=monaghan_kajtar", "boundary.k=19.6"]);
     assert_eq!((s.boundary.k, s.boundary.kos_scale), (19.6, 0.01 * c0 * c0));
@@ -1459,12 +1443,19 @@ fn wall_viscosity_is_on_with_adami_walls_and_refused_without_them() {
         .build::<2>()
         .unwrap();
     assert!(!s.boundary.wall_viscosity);
-    let s = parse_str(MINI, "t.yaml", &[])
+    let repulsive = ["boundary.method=monaghan_kajtar"];
+    let s = parse_str(MINI, "t.yaml", &ov(&repulsive))
         .unwrap()
         .build::<2>()
         .unwrap();
     assert!(!s.boundary.wall_viscosity);
-    let e = err(MINI, &["boundary.wall_viscosity=true"]);
+    let e = err(
+        MINI,
+        &[
+            "boundary.method=monaghan_kajtar",
+            "boundary.wall_viscosity=true",
+        ],
+    );
     assert!(
         e.contains("boundary.wall_viscosity") && e.contains("adami"),
         "{e}"

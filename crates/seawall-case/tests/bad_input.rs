@@ -53,14 +53,14 @@ fn a_dp_too_small_for_the_regions_is_refused_at_resolution_dp() {
         error_of("cases/dam_break_2d.yaml", &["resolution.dp=1e-9"]),
         format!(
             "--set resolution.dp=1e-9: {TOO_MANY}6.5e15 in the fluid regions' 6.53e-3 m^2 \
-             (about 7.6e8 GB of memory)"
+             (about 6.5e8 GB of memory)"
         )
     );
     assert_eq!(
         error_of("cases/dam_break_3d.yaml", &["resolution.dp=1e-9"]),
         format!(
             "--set resolution.dp=1e-9: {TOO_MANY}2.4e25 in the fluid regions' 2.40e-2 m^3 \
-             (about 3.7e18 GB of memory)"
+             (about 3.2e18 GB of memory)"
         )
     );
     // In the file, the error points at the value.
@@ -83,7 +83,7 @@ fn a_dp_whose_particle_count_overflows_is_refused_at_resolution_dp() {
         error_of("cases/dam_break_2d.yaml", &["resolution.dp=1e-300"]),
         format!(
             "--set resolution.dp=1e-300: {TOO_MANY}6.5e597 in the fluid regions' 6.53e-3 m^2 \
-             (about 7.6e590 GB of memory)"
+             (about 6.5e590 GB of memory)"
         )
     );
 }

@@ -19,7 +19,7 @@ fn check_prints_the_scene_for_people() {
         "dp = 0.05 m, h = 0.065 m (1.3 dp), kernel cubic spline (Monaghan 1992)",
         "c0 = 31.32 m/s",
         "fluid.c0 = 31.32 (coef_sound",
-        "relaxation.duration = 0.3193 (",
+        "boundary.method = adami",
         "gauge runup: run-up along the beach",
         "gauge eta_toe: surface elevation on the vertical line through (50)",
     ] {

@@ -83,8 +83,9 @@ fn a_new_run_into_a_run_directory_is_refused_unless_asked() {
 fn a_validation_that_stops_early_reports_its_record_up_to_the_stop() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().to_str().unwrap();
-    // The dam break from rest without its settling, with a density band its first steps leave.
-    let sets = ["limits.density_band=1.03", "relaxation=null"];
+    // The dam break with a density band of 1 %, which the water at the back wall's foot
+    // leaves half-way through (t = 0.10 s of 0.175 s).
+    let sets = ["limits.density_band=1.01"];
     let mut args = vec!["validate", "dam_break_2d", "--quick", "--out", out];
     for s in &sets {
         args.extend(["--set", s]);

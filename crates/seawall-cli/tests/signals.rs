@@ -21,11 +21,13 @@ const SETS: [&str; 6] = [
 ];
 
 /// The embedded dam break with its relaxation (3 280 steps), a checkpoint every 200 steps.
-const RELAXED: [&str; 4] = [
+const RELAXED: [&str; 6] = [
     "--set",
     "time.end=0.02",
     "--set",
     "checkpoint.every_steps=200",
+    "--set",
+    "relaxation={gates: [{type: polyline, points: [[0.05715, 0.0], [0.05715, 0.1715]]}]}",
 ];
 
 fn seawall(args: &[&str]) -> Command {

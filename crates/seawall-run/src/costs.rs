@@ -186,11 +186,20 @@ mod tests {
         assert!(terms[0].1.density_diffusion.is_some());
         assert_eq!(terms[1].1.xsph_eps, 0.5);
         assert!(terms[1].1.density_diffusion.is_none());
-        // Summation density has no continuity rate to diffuse.
-        let summation = ["xsph.eps=0.5", "density=summation"];
+        // Summation density has no continuity rate to diffuse (and takes repulsive walls).
+        let summation = [
+            "xsph.eps=0.5",
+            "density=summation",
+            "boundary.method=monaghan_kajtar",
+        ];
         assert_eq!(optional_terms(&params(&summation)).len(), 1);
-        assert!(optional_terms(&params(&[])).is_empty());
+        // The defaults have the delta-SPH on.
+        let defaults = optional_terms(&params(&[]));
+        assert_eq!(defaults.len(), 1);
+        assert_eq!(defaults[0].0, "density diffusion (delta-SPH)");
+        assert!(optional_terms(&params(&["density_diffusion.method=none"])).is_empty());
         let switches = [
+            "density_diffusion.method=none",
             "viscosity.alpha=null",
             "viscosity.balsara=true",
             "viscosity.variable={alpha_min: 0.05}",

@@ -72,47 +72,27 @@ pub fn validate(
     overrides: &[String],
     ctl: &Control,
 ) -> Result<bool, ValidateError> {
-    let mut sets = Vec::new();
-    if quick {
-        sets = spec("box_drop_2d", SPEC)?.quick.set;
-        // The box dp/2 off the end wall at the quick run's dp, as in the case.
-        let probe = build::<2>(CASE, FILE, &sets)?;
-        let (b, dp) = (body(&probe, "box")?, probe.params.dp);
-        let x = tank(&probe)?.0[0] + 0.5 * box_size(b)?[0] + 0.5 * dp;
-        sets.push(format!("bodies[0].position=[{x},{}]", b.position[1]));
-    }
+    let mut sets = if quick {
+        spec("box_drop_2d", SPEC)?.quick.set
+    } else {
+        Vec::new()
+    };
     sets.extend(overrides.iter().cloned());
     validate_case::<2>(("box_drop_2d", CASE, FILE), out, &sets, ctl)
 }
 
-/// Run the 3D validation into `out`, as [`validate`]; `--quick` at `dp = D/5` (the box
-/// resized to keep its gaps of `dp/2` to the end and side walls).
+/// Run the 3D validation into `out`, as [`validate`]; `--quick` at `dp = D/5`.
 pub fn validate_3d(
     out: &Path,
     quick: bool,
     overrides: &[String],
     ctl: &Control,
 ) -> Result<bool, ValidateError> {
-    let mut sets = Vec::new();
-    if quick {
-        sets = spec("box_drop_3d", SPEC_3D)?.quick.set;
-        let probe = build::<3>(CASE_3D, FILE_3D, &sets)?;
-        let (b, dp) = (body(&probe, "box")?, probe.params.dp);
-        let ((lo, hi), size) = (tank(&probe)?, box_size(b)?);
-        let width = hi[1] - lo[1];
-        sets.push(format!(
-            "bodies[0].size=[{},{},{}]",
-            size[0],
-            width - dp,
-            size[2]
-        ));
-        sets.push(format!(
-            "bodies[0].position=[{},{},{}]",
-            lo[0] + 0.5 * size[0] + 0.5 * dp,
-            lo[1] + 0.5 * width,
-            b.position[2]
-        ));
-    }
+    let mut sets = if quick {
+        spec("box_drop_3d", SPEC_3D)?.quick.set
+    } else {
+        Vec::new()
+    };
     sets.extend(overrides.iter().cloned());
     validate_case::<3>(("box_drop_3d", CASE_3D, FILE_3D), out, &sets, ctl)
 }

@@ -485,7 +485,7 @@ mod tests {
                 "penetration",
                 (3, 2),
                 (3, 3),
-                vec![("Monaghan & Kajtar", "10 m/s")],
+                vec![("Adami et al.", "10 m/s")],
             ),
             (
                 "rest",
@@ -497,7 +497,10 @@ mod tests {
                 "noise",
                 (2, 2),
                 (2, 2),
-                vec![("still tank", "none"), ("dam break", "none")],
+                vec![
+                    ("still tank", "Fourtakas δ = 0.1"),
+                    ("dam break", "Fourtakas δ = 0.1"),
+                ],
             ),
             (
                 "tensile",

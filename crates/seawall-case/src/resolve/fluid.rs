@@ -347,36 +347,63 @@ fn density_diffusion(
     df: &mut Vec<(String, String)>,
 ) -> R<Option<seawall_fluid::DensityDiffusion>> {
     let (top, spec) = (&i.top, i.spec);
-    let density_diffusion = match &spec.density_diffusion {
-        None => None,
-        Some(d) => {
-            let dc = top.key("density_diffusion");
-            if density == DensityMode::Summation {
-                return Err(dc.err(
-                    "density diffusion acts on the continuity equation; with `density: \
-                     summation` it would do nothing",
-                ));
-            }
-            let delta = or_default(
+    let dc = top.key("density_diffusion");
+    let (method, delta) = match &spec.density_diffusion {
+        Some(d) => (d.method, d.delta),
+        // With summation there is no continuity equation to diffuse.
+        None if density == DensityMode::Summation => return Ok(None),
+        None => (
+            or_default(
                 df,
-                "density_diffusion.delta",
-                d.delta,
-                defaults::DIFFUSION_DELTA,
-                num,
-            );
-            let (lo, hi) = defaults::DIFFUSION_DELTA_RANGE;
-            if !(delta > lo && delta <= hi) {
-                return Err(dc
-                    .key("delta")
-                    .err(format!("expected a number in ({lo}, {hi}], found {delta}")));
-            }
-            Some(seawall_fluid::DensityDiffusion {
-                delta,
-                hydrostatic: d.method == DiffusionChoice::Fourtakas,
-            })
-        }
+                "density_diffusion.method",
+                None,
+                defaults::DIFFUSION_METHOD,
+                |m| diffusion_name(*m).into(),
+            ),
+            None,
+        ),
     };
+    if method == DiffusionChoice::None {
+        if delta.is_some() {
+            return Err(dc
+                .key("delta")
+                .err("`method: none` has no coefficient: leave `delta` out"));
+        }
+        return Ok(None);
+    }
+    if density == DensityMode::Summation {
+        return Err(dc.err(
+            "density diffusion acts on the continuity equation; with `density: \
+             summation` it would do nothing",
+        ));
+    }
+    let delta = or_default(
+        df,
+        "density_diffusion.delta",
+        delta,
+        defaults::DIFFUSION_DELTA,
+        num,
+    );
+    let (lo, hi) = defaults::DIFFUSION_DELTA_RANGE;
+    if !(delta > lo && delta <= hi) {
+        return Err(dc
+            .key("delta")
+            .err(format!("expected a number in ({lo}, {hi}], found {delta}")));
+    }
+    let density_diffusion = Some(seawall_fluid::DensityDiffusion {
+        delta,
+        hydrostatic: method == DiffusionChoice::Fourtakas,
+    });
     Ok(density_diffusion)
+}
+
+/// The case-file name of a `density_diffusion.method`.
+fn diffusion_name(m: DiffusionChoice) -> &'static str {
+    match m {
+        DiffusionChoice::MolteniColagrossi => "molteni_colagrossi",
+        DiffusionChoice::Fourtakas => "fourtakas",
+        DiffusionChoice::None => "none",
+    }
 }
 
 /// The case-file name of a kernel.

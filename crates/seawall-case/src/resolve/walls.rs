@@ -46,11 +46,24 @@ pub(super) fn boundary(
         BoundaryMethod::MonaghanKos => seawall_boundary::BoundaryMethod::MonaghanKos,
         BoundaryMethod::Adami => seawall_boundary::BoundaryMethod::Adami,
     };
-    if method == seawall_boundary::BoundaryMethod::Adami && density == DensityMode::Summation {
-        return Err(bdc.key("method").err(
-            "`adami` wall particles enter the continuity equation; with `density: summation` \
-             they would be left out of the density: use `density: continuity`",
-        ));
+    let solids = [
+        spec.walls.as_ref().map(Vec::len),
+        spec.bodies.as_ref().map(Vec::len),
+    ]
+    .iter()
+    .any(|n| n.unwrap_or(0) > 0);
+    if method == seawall_boundary::BoundaryMethod::Adami
+        && density == DensityMode::Summation
+        && solids
+    {
+        let why = "`adami` wall particles enter the continuity equation; with `density: \
+                   summation` they would be left out of the density: use `density: continuity`";
+        return Err(match spec.boundary.as_ref().and_then(|b| b.method) {
+            Some(_) => bdc.key("method").err(why),
+            None => top.key("density").err(format!(
+                "{why}, or a repulsive `boundary.method` (the default is `adami`)"
+            )),
+        });
     }
     let wall_viscosity = if method == seawall_boundary::BoundaryMethod::Adami {
         or_default(

@@ -20,7 +20,7 @@ dimension: 2
 resolution:
   dp: 0.05
 
-# c0 = 10 sqrt(g d) = 31.3 m/s; the depth also sets the wall force K = g d.
+# c0 = 10 sqrt(g d) = 31.3 m/s.
 fluid:
   rho0: 1000.0
   depth: 1.0

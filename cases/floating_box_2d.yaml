@@ -14,7 +14,8 @@ name: floating_box_2d
 description: "Floating box, 0.2 m square, 500 kg/m^3, released at zero draft in 1 m of water"
 dimension: 2
 
-# Spacing and smoothing length: 20 particles across the box, 100 down the water depth.
+# Spacing (the smoothing length is the default h = 1.3 dp): 20 particles across the box,
+# 100 down the water depth.
 resolution:
   dp: 0.01
 

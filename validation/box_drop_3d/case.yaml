@@ -1,11 +1,10 @@
 # The box drop of validation/box_drop_2d in 3D: a narrow tank 0.4 m wide, the box spanning
-# it but for dp/2 on each side (its translation across the tank is locked, so it may touch the
-# side and end walls),
+# its whole width against the side and end walls (its translation across the tank is locked),
 # at a coarse resolution (dp = D/10). `seawall validate box_drop_3d` compares the penetration
 # and the wave at x = 1 m and 2 m with the 2D case (see README.md).
 version: 1
 name: box_drop_3d
-description: "Box (0.3 x 0.38 x 0.3 m, 2000 kg/m^3) dropped from 0.1 m above water 0.2 m deep in a 0.4 m wide tank"
+description: "Box (0.3 x 0.4 x 0.3 m, 2000 kg/m^3) dropped from 0.1 m above water 0.2 m deep in a 0.4 m wide tank"
 dimension: 3
 
 resolution:

@@ -42,7 +42,7 @@ walls:
     max: [0.3429, 0.1715]
     open_top: true
 
-# The surge front: the largest x of the fluid within 2h (the wall force's range) of the floor,
+# The surge front: the largest x of the fluid within 2h (the kernel support) of the floor,
 # every 0.25 ms (0.0046 in T = t sqrt(2g/a)); gauges/front.csv, columns time_s,x_front_m.
 gauges:
   - { name: front, type: front, interval: 0.00025 }
@@ -51,4 +51,4 @@ fluid_regions:
   - shape: rectangle        # the column: a wide, 2a high, at the back wall
     min: [0.0, 0.0]
     max: [0.05715, 0.1143]
-    velocity: [0.0, 0.0]    # at rest; the gate is removed at t = 0
+    velocity: [0.0, 0.0]    # at rest and hydrostatic at t = 0, as when the gate is lifted

@@ -27,8 +27,8 @@ output:
 
 limits:
   density_band: 2.0
-  # A few particles squeeze out at the tank corner where the surge strikes the wall (the
-  # validation counts them and fails on them); go on so that the pressure record is whole.
+  # The validation counts any particle that leaves the tank and fails on it; go on so that
+  # the pressure record is whole.
   stop_on_penetration: false
 
 checkpoint:

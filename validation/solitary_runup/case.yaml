@@ -17,7 +17,7 @@ resolution:
 
 fluid:
   rho0: 1000.0
-  depth: 1.0            # d, the still-water depth (for c0 and the wall force K = g d)
+  depth: 1.0            # d, the still-water depth (for c0)
   gamma: 7.0            # Tait exponent, seed eq (35)
 
 gravity: [0.0, -9.81]

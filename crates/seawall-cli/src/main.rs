@@ -129,7 +129,7 @@ enum Command {
         /// with `seawall run`; no error column).
         case: String,
         /// A key and its values, e.g. `--vary resolution.dp=0.002,0.001` or `--vary
-        /// 'density_diffusion=null,{method: fourtakas}'` (commas inside brackets, braces
+        /// 'density_diffusion={method: none},{method: fourtakas}'` (commas inside brackets, braces
         /// and quotes do not split); repeat for a grid, the first key varying slowest.
         #[arg(
             long = "vary",
